@@ -1,0 +1,88 @@
+"""Benchmark: a 100,000-case batch of openings.
+
+Run with ``python benchmarks/bench_opening.py``. It times the closed solver on
+100,000 random cases (filling time and peak force included), a plain scalar
+solution of the same equations (scipy ``quad`` inside ``brentq``, force maximum
+on a 2,001-point grid) on a sample of them, and the numerical solver on a
+smaller batch, all in one run, and prints medians of repeated runs and their
+ratios.
+"""
+
+import argparse
+import statistics
+import time
+
+import numpy as np
+from scipy.integrate import quad
+from scipy.optimize import brentq
+
+from jsbchute import Canopy, mass_parameter, opening_force, solve_opening
+
+
+def random_cases(n, seed=1):
+    rng = np.random.default_rng(seed)
+    return {
+        "weight_lb": rng.uniform(100.0, 1000.0, n),
+        "velocity_fps": rng.uniform(150.0, 500.0, n),
+        "altitude_ft": rng.uniform(0.0, 30000.0, n),
+    }
+
+
+def scalar_reference(weight, velocity, sigma, porosity, canopy):
+    """The plain scalar solution: quad inside brentq, force on a 2,001-point grid."""
+    a = 11.25
+    D = float(canopy.diameter_ft)
+    A = float(mass_parameter(weight, sigma, D))
+    drag_area, volume = float(canopy.drag_area_ft2), float(canopy.max_volume_ft3)
+
+    def residual(t_f):
+        B = 120.0 * t_f * drag_area / D**3
+
+        def integrand(T):
+            G = (a * T + A) * np.log1p(a * T / A) - a * T
+            shape = ((1 + 2.2 * porosity * T - T) * T ** (1 / 3) - 2.2 * porosity) * T
+            return shape / (B * velocity / (2 * a * a) * G + (a * T + A) / A)
+
+        return t_f * velocity * D**2 / np.pi * quad(integrand, 0.0, 1.0)[0] - volume
+
+    t_f = brentq(residual, 1e-3, 5.0)
+    B = 120.0 * t_f * drag_area / D**3
+    T = np.linspace(0.0, 1.0, 2001)
+    return t_f, opening_force(T, A, B, velocity, weight, t_f).max()
+
+
+def timed(function, repeats):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cases", type=int, default=100_000)
+    parser.add_argument("--repeats", type=int, default=7)
+    args = parser.parse_args()
+    canopy = Canopy(28.0, cd=0.75, max_diameter_ratio=0.70)
+    cases = random_cases(args.cases)
+    closed = timed(lambda: solve_opening(**cases, canopy=canopy, porosity=0.05), args.repeats)
+    per_case_closed = closed / args.cases
+    sample = 200
+    solution = solve_opening(**random_cases(sample), canopy=canopy, porosity=0.05)
+    reference = timed(lambda: [scalar_reference(w, v, s, 0.05, canopy) for w, v, s in
+                               zip(solution.weight_lb, solution.velocity_fps, solution.sigma)], 3) / sample
+    numerical_cases = 1000
+    numerical = timed(lambda: solve_opening(**random_cases(numerical_cases), canopy=canopy, porosity=0.05,
+                                            solver="numerical"), 3) / numerical_cases
+    print(f"closed solver, {args.cases} cases: {closed:.3f} s median of {args.repeats}, "
+          f"{per_case_closed * 1e6:.2f} us per case")
+    print(f"scalar quad+brentq reference: {reference * 1e3:.3f} ms per case "
+          f"({reference / per_case_closed:.0f} times the closed solver)")
+    print(f"numerical solver, {numerical_cases} cases: {numerical * 1e6:.1f} us per case "
+          f"({numerical / per_case_closed:.0f} times the closed solver)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,139 @@
+"""The ``jsbchute`` command line.
+
+Bad input is reported on one line of stderr with exit status 2.
+"""
+
+import argparse
+import json
+import sys
+
+from .canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
+from .errors import InputError
+from .opening import SOLVERS, solve_opening
+from .porosity import TableIVPorosity, TableVPorosity
+from .units import to_default_unit
+
+POROSITY_TABLES = {"table-iv": "Table IV (by weight: 200, 440, 820 lb)", "table-v": "Table V (820 lb, averaged)"}
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line and exit status 2."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _opening_parser(subparsers):
+    parser = subparsers.add_parser(
+        "opening",
+        help="filling time and opening force of one parachute opening, or a batch from CSV",
+        description="Filling time and opening force from the 1972 linearised theory. Plain numbers are in lb, "
+        "ft and ft/s; a value with a unit ('90 kg', '1800 m', '75 m/s') is converted.",
+    )
+    parser.add_argument("--weight", help="suspended weight W (lb, or with a unit)")
+    altitude = parser.add_mutually_exclusive_group()
+    altitude.add_argument("--altitude", help="snatch altitude (ft, or with a unit), -5,000 to 100,000 ft")
+    altitude.add_argument("--sigma", type=float, help="density ratio rho/rho_0 instead of the altitude")
+    parser.add_argument("--velocity", help="snatch velocity v_s (ft/s, or with a unit)")
+    parser.add_argument("--diameter", help="nominal canopy diameter D_o (ft, or with a unit)")
+    parser.add_argument("--cd", type=float, default=0.75, help="drag coefficient on S_o = pi D_o^2/4 (default 0.75)")
+    parser.add_argument(
+        "--porosity",
+        help="effective porosity c (0 to 1/2.2), or table-iv / table-v for the paper's values",
+    )
+    parser.add_argument("--max-diameter-ratio", type=float, default=HEMISPHERE_DIAMETER_RATIO,
+                        help="D_pmax/D_o (default 2/pi = 0.637, the theory's hemisphere)")
+    parser.add_argument("--line-length", help="suspension-line length L_s (ft, or with a unit; default D_o)")
+    parser.add_argument("--solver", choices=SOLVERS, default="closed",
+                        help="closed: the paper's eqns 10-13 (default); numerical: eqns 1 and 3 integrated")
+    parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
+    parser.add_argument("--cases", help="CSV of cases to solve as a batch (see the README for its columns)")
+    parser.add_argument("--output", help="with --cases: the CSV to write")
+    parser.set_defaults(run=_run_opening)
+
+
+def _porosity(text, weight_lb):
+    if text is None:
+        raise InputError(f"--porosity is required: a number from 0 to 1/2.2, or one of {', '.join(POROSITY_TABLES)}")
+    if text.lower() == "table-iv":
+        return TableIVPorosity(round(weight_lb))
+    if text.lower() == "table-v":
+        return TableVPorosity()
+    try:
+        return float(text)
+    except ValueError:
+        accepted = ", ".join(POROSITY_TABLES)
+        raise InputError(f"porosity = {text!r} is not a number nor one of {accepted}") from None
+
+
+def _run_opening(args):
+    if args.cases:
+        from .batch import run_batch
+
+        if not args.output:
+            raise InputError("--cases needs --output, the CSV file to write")
+        total, ok = run_batch(args.cases, args.output, args.solver)
+        print(f"solved {ok} of {total} cases; wrote {args.output}", file=sys.stderr)
+        return 0
+    required = {"--weight": args.weight, "--velocity": args.velocity, "--diameter": args.diameter}
+    missing = [flag for flag, value in required.items() if value is None]
+    if args.altitude is None and args.sigma is None:
+        missing.append("--altitude (or --sigma)")
+    if missing:
+        raise InputError(f"missing {', '.join(missing)} (or give --cases FILE --output FILE)")
+    weight = to_default_unit(args.weight, "weight", "weight")
+    velocity = to_default_unit(args.velocity, "velocity", "velocity")
+    diameter = to_default_unit(args.diameter, "length", "diameter")
+    line_length = None if args.line_length is None else to_default_unit(args.line_length, "length", "line_length")
+    altitude = None if args.altitude is None else to_default_unit(args.altitude, "length", "altitude")
+    canopy = Canopy(diameter, args.cd, args.max_diameter_ratio, line_length)
+    porosity = _porosity(args.porosity, weight)
+    solution = solve_opening(weight, velocity, canopy, porosity, sigma=args.sigma, altitude_ft=altitude,
+                             solver=args.solver)
+    from .prints import opening_record, opening_summary
+
+    inputs = {
+        "weight_lb": weight, "velocity_fps": velocity, "altitude_ft": altitude, "diameter_ft": diameter,
+        "cd": args.cd, "max_diameter_ratio": args.max_diameter_ratio,
+        "line_length_ft": float(canopy.line_length_ft), "porosity": float(solution.porosity),
+    }
+    record = opening_record(solution, inputs)
+    print(json.dumps(record, indent=2) if args.json else opening_summary(record))
+    return 0
+
+
+def _tables_parser(subparsers):
+    parser = subparsers.add_parser(
+        "tables", help="the paper's Tables I and II beside this project's values",
+        description="The calculated rows of Tables I (200 lb) and II (440 lb) of the paper beside this "
+        "project's values for the same inputs, with the differences in percent.",
+    )
+    parser.add_argument("--solver", choices=SOLVERS, default="closed", help="solver to compare (default closed)")
+    parser.set_defaults(run=_run_tables)
+
+
+def _run_tables(args):
+    from .paper import compare_calculated_tables
+    from .prints import tables_report
+
+    print(tables_report(compare_calculated_tables(args.solver)))
+    return 0
+
+
+def build_parser():
+    """The ``jsbchute`` argument parser with all subcommands."""
+    parser = _Parser(prog="jsbchute", description="Parachute opening dynamics for JSBSim trajectories.")
+    subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _opening_parser(subparsers)
+    _tables_parser(subparsers)
+    return parser
+
+
+def main(argv=None):
+    """Run the command line; returns the exit status."""
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except InputError as error:
+        print(f"jsbchute {args.command}: error: {error}", file=sys.stderr)
+        return 2

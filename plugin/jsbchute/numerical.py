@@ -1,0 +1,283 @@
+"""Direct integration of the equations of motion and continuity (eqns 1 and 3).
+
+The closed solution replaces the exact inlet diameter (eqn 2) and the air
+masses (eqns 8 and 9) by curve fits so that eqn 10 integrates in closed form.
+This solver integrates the equations themselves instead:
+
+* continuity, eqn 3 with the inflow function of eqn 5:
+  dV/dt = (1 + 2.2 c s - s) v pi d^2 / 4 - 1.1 c v pi D_p^2 / 2,
+  d from eqn 2 with the real line length L_s, D_p = (2 D_o/pi) s^(1/2);
+* motion, eqn 1 for payload, canopy and air masses moving together, with
+  gravity along the flight path when asked for:
+  (m_s + m_p + m_i + m_a) dv/dt = (m_s + m_p) g sin(gamma)
+  - 1/2 rho (C_D S)_max s v^2 - (dm_i/dt + dm_a/dt) v,
+  (m_s + m_p + m_i + m_a) v dgamma/dt = (m_s + m_p) g cos(gamma),
+  with m_i and m_a from eqns 8 and 9 (the included air is weightless in air;
+  gamma is the flight-path angle below the horizontal);
+* the projected-area fraction s = T^n grows with the dimensionless time
+  T = t / t_f; n = 1 is the paper's linear area growth, and s replaces the
+  paper's T wherever T stands for the state of inflation (eqns 2, 5, 8, 9).
+
+The force on the payload is the riser tension,
+F = m_s |a - g| = m_s [(g sin(gamma) - dv/dt)^2 + (g cos(gamma) - v dgamma/dt)^2]^(1/2),
+which without gravity is -m_s dv/dt as in eqn 1.
+
+The filling time is the t_f at which the volume of eqn 3 reaches V_max, found
+by shooting: each trial t_f is one fixed-step fourth-order Runge-Kutta
+integration in u = T^(1/2) (in u the square roots of eqns 2 and 9 are smooth),
+for all cases at once.
+"""
+
+import numpy as np
+
+from .atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
+from .canopy import (
+    apparent_mass,
+    apparent_mass_slope,
+    included_mass,
+    included_mass_slope,
+    inlet_diameter,
+    projected_diameter,
+)
+from .errors import check_range
+
+#: Growth factor between the trial filling times that bracket the root.
+_SCAN_FACTOR = 1.5
+_SCAN_POWERS = np.arange(-2, 13)
+
+
+class _Case:
+    """Inputs of a batch of openings, flattened to 1-D, with derived constants."""
+
+    def __init__(self, weight_lb, velocity_fps, sigma, porosity, canopy, gravity,
+                 flight_path_angle_deg, canopy_weight_lb, area_exponent):
+        n = weight_lb.size
+        self.v0 = velocity_fps
+        self.c = porosity
+        self.density = SEA_LEVEL_DENSITY * sigma
+        self.payload_mass = weight_lb / STANDARD_GRAVITY
+        self.canopy_mass = np.broadcast_to(canopy_weight_lb, (n,)) / STANDARD_GRAVITY
+        self.g = STANDARD_GRAVITY if gravity else 0.0
+        self.gamma0 = np.broadcast_to(np.radians(flight_path_angle_deg), (n,))
+        self.n = np.broadcast_to(area_exponent, (n,))
+        self.diameter = canopy.diameter_ft
+        self.line_length = canopy.line_length_ft
+        self.drag_area = canopy.drag_area_ft2
+        self.max_volume = canopy.max_volume_ft3
+
+    def take(self, index):
+        """The cases at ``index`` (an integer array), as a new _Case."""
+        return self._map(lambda value: value[index])
+
+    def as_column(self):
+        """The same cases shaped (n, 1), to broadcast against a time axis."""
+        return self._map(lambda value: value[:, None])
+
+    def _map(self, function):
+        new = object.__new__(_Case)
+        for name, value in vars(self).items():
+            new.__dict__[name] = function(value) if isinstance(value, np.ndarray) and value.ndim else value
+        return new
+
+
+def _rates(case, T, v, gamma, t_f):
+    """Time derivatives dv/dt, dgamma/dt, dV/dt and the eqn 1 terms at T."""
+    s = T**case.n
+    ds_dT = case.n * T ** (case.n - 1.0)
+    rho, D_o = case.density, case.diameter
+    added_mass = included_mass(rho, D_o, s) + apparent_mass(rho, D_o, s)
+    added_mass_rate = (included_mass_slope(rho, D_o, s) + apparent_mass_slope(rho, D_o, s)) * ds_dT / t_f
+    solid_mass = case.payload_mass + case.canopy_mass
+    total_mass = solid_mass + added_mass
+    drag = 0.5 * rho * case.drag_area * s * v**2
+    dv_dt = (solid_mass * case.g * np.sin(gamma) - drag - added_mass_rate * v) / total_mass
+    dgamma_dt = solid_mass * case.g * np.cos(gamma) / (total_mass * v)
+    inflow = (1.0 + 2.2 * case.c * s - s) * v * np.pi * inlet_diameter(D_o, case.line_length, s) ** 2 / 4.0
+    outflow = 1.1 * case.c * v * np.pi * projected_diameter(D_o, s) ** 2 / 2.0
+    terms = {
+        "drag": drag,
+        "mass_rate": added_mass_rate * v,
+        "inertia": (case.canopy_mass + added_mass) * dv_dt,
+        "weight": -case.canopy_mass * case.g * np.sin(gamma),
+    }
+    return dv_dt, dgamma_dt, inflow - outflow, terms
+
+
+def _integrate(case, t_f, steps, store=False):
+    """RK4 in u = T^(1/2) from snatch to T = 1; the volume at T = 1, and the nodes."""
+    u = np.linspace(0.0, 1.0, steps + 1)
+    h = u[1] - u[0]
+    state = np.stack([case.v0.astype(float), case.gamma0.astype(float), np.zeros_like(t_f)])
+    nodes = [state] if store else None
+
+    def derivative(u_value, y):
+        dv, dgamma, dV, _ = _rates(case, u_value**2, y[0], y[1], t_f)
+        return np.stack([dv, dgamma, dV]) * (2.0 * u_value * t_f)
+
+    for k in range(steps):
+        k1 = derivative(u[k], state)
+        k2 = derivative(u[k] + h / 2, state + h / 2 * k1)
+        k3 = derivative(u[k] + h / 2, state + h / 2 * k2)
+        k4 = derivative(u[k + 1], state + h * k3)
+        state = state + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        if store:
+            nodes.append(state)
+    return state[2], (u**2, np.stack(nodes, axis=-1) if store else None)
+
+
+def _steady_inflow_integral(case):
+    """Integral over T of dV/dt / v at v = v_o: eqn 3 for an infinitely heavy load [ft^2]."""
+    T = np.linspace(0.0, 1.0, 201)
+    column = case.as_column()
+    _, _, volume_rate, _ = _rates(column, T, column.v0, column.gamma0, np.ones_like(column.v0))
+    return np.trapezoid(volume_rate, T, axis=1) / case.v0
+
+
+def _filling_time(case, steps):
+    """First t_f at which V(T=1) = V_max; NaN where there is none."""
+    n = case.v0.size
+    inflow = _steady_inflow_integral(case)
+    # The infinite-mass filling time; a finite mass fills later, within the scan.
+    estimate = case.max_volume / (case.v0 * np.where(inflow > 0.0, inflow, np.nan))
+    trial = estimate[:, None] * _SCAN_FACTOR ** _SCAN_POWERS[None, :]
+    repeated = case.take(np.repeat(np.arange(n), _SCAN_POWERS.size))
+    volume, _ = _integrate(repeated, trial.ravel(), steps)
+    residual = volume.reshape(trial.shape) - case.max_volume[:, None]
+    positive = residual > 0.0
+    fills = positive.any(axis=1)
+    first = np.argmax(positive, axis=1)
+    rows = np.arange(n)
+    high = trial[rows, first]
+    f_high = residual[rows, first]
+    low = np.where(first > 0, trial[rows, np.maximum(first - 1, 0)], 0.0)
+    f_low = np.where(first > 0, residual[rows, np.maximum(first - 1, 0)], -case.max_volume)
+    t = np.full(n, np.nan)
+    active = np.flatnonzero(fills)
+    side = np.zeros(n, dtype=int)
+    for _ in range(60):
+        if active.size == 0:
+            break
+        # Illinois variant of regula falsi: halve the weight of a stale end.
+        guess = (low[active] * f_high[active] - high[active] * f_low[active]) / (f_high[active] - f_low[active])
+        value, _ = _integrate(case.take(active), guess, steps)
+        f = value - case.max_volume[active]
+        up = f > 0.0
+        high[active] = np.where(up, guess, high[active])
+        low[active] = np.where(up, low[active], guess)
+        f_low[active] = np.where(up & (side[active] == 1), f_low[active] / 2, np.where(up, f_low[active], f))
+        f_high[active] = np.where(~up & (side[active] == -1), f_high[active] / 2, np.where(up, f, f_high[active]))
+        side[active] = np.where(up, 1, -1)
+        t[active] = guess
+        done = (high[active] - low[active] <= 1e-11 * high[active]) | (np.abs(f) <= 1e-11 * case.max_volume[active])
+        active = active[~done]
+    return t
+
+
+def solve_numerical(weight_lb, velocity_fps, sigma, porosity, canopy, *, gravity=False,
+                    flight_path_angle_deg=0.0, canopy_weight_lb=0.0, area_exponent=1.0, steps=100):
+    """Filling time and opening force from eqns 1 and 3 integrated directly.
+
+    Parameters
+    ----------
+    weight_lb, velocity_fps, sigma, porosity : numpy.ndarray
+        1-D arrays of one length: suspended weight [lb], snatch velocity
+        [ft/s], density ratio [-] and effective porosity [-].
+    canopy : Canopy
+        With 1-D arrays of the same length.
+    gravity : bool
+        Include gravity along the flight path (eqn 1 of the paper neglects it).
+    flight_path_angle_deg : float or array_like
+        Flight-path angle below the horizontal at snatch [deg], -90 to 90.
+    canopy_weight_lb : float or array_like
+        Weight of the canopy and lines W_p [lb]; 0 is the paper's W_p << W_s.
+    area_exponent : float or array_like
+        n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
+    steps : int
+        Runge-Kutta steps from snatch to full inflation.
+
+    Returns
+    -------
+    dict
+        ``filling_time_s``, ``peak_force_lbs``, ``peak_time_s`` (1-D arrays)
+        and ``history``, a factory that, given the output shape, returns the
+        history function of :class:`~jsbchute.opening.OpeningSolution`.
+    """
+    check_range("flight_path_angle_deg", flight_path_angle_deg, -90.0, 90.0, "deg")
+    check_range("canopy_weight_lb", canopy_weight_lb, 0.0, np.inf, "lb")
+    check_range("area_exponent", area_exponent, 1.0, 4.0)
+    steps = int(check_range("steps", steps, 20, 100000))
+    case = _Case(weight_lb, velocity_fps, sigma, porosity, canopy, gravity,
+                 flight_path_angle_deg, canopy_weight_lb, area_exponent)
+    t_f = _filling_time(case, steps)
+    filled = np.isfinite(t_f)
+    n = t_f.size
+    u_nodes = np.linspace(0.0, 1.0, steps + 1)
+    T_nodes = u_nodes**2
+    node_values = {key: np.full((n, steps + 1), np.nan) for key in
+                   ("velocity_fps", "force_lbs", "drag_lbs", "mass_rate_lbs", "inertia_lbs", "weight_lbs")}
+    index = np.flatnonzero(filled)
+    if index.size:
+        sub = case.take(index)
+        _, (_, states) = _integrate(sub, t_f[index], steps, store=True)
+        v, gamma = states[0], states[1]
+        column = sub.as_column()
+        dv_dt, dgamma_dt, _, terms = _rates(column, T_nodes, v, gamma, t_f[index, None])
+        tangential = column.g * np.sin(gamma) - dv_dt
+        normal = column.g * np.cos(gamma) - v * dgamma_dt
+        node_values["velocity_fps"][index] = v
+        node_values["force_lbs"][index] = column.payload_mass * np.hypot(tangential, normal)
+        for key in ("drag", "mass_rate", "inertia", "weight"):
+            node_values[f"{key}_lbs"][index] = terms[key]
+    peak_force, peak_T = _parabolic_peak(node_values["force_lbs"], u_nodes)
+    return {
+        "filling_time_s": t_f,
+        "peak_force_lbs": peak_force,
+        "peak_time_s": peak_T * t_f,
+        "history": _history_factory(T_nodes, node_values, t_f),
+    }
+
+
+def _parabolic_peak(values, u):
+    """Maximum of node values over the uniform grid ``u``, refined by a parabola.
+
+    Returns the maximum and its position in T = u^2.
+    """
+    n = values.shape[0]
+    peak = np.full(n, np.nan)
+    position = np.full(n, np.nan)
+    valid = ~np.isnan(values).any(axis=1)
+    if not valid.any():
+        return peak, position
+    rows = values[valid]
+    i = np.argmax(rows, axis=1)
+    inner = np.clip(i, 1, u.size - 2)
+    r = np.arange(rows.shape[0])
+    left, centre, right = rows[r, inner - 1], rows[r, inner], rows[r, inner + 1]
+    curvature = left - 2.0 * centre + right
+    interior = (i == inner) & (curvature < 0.0)
+    safe = np.where(interior, curvature, -1.0)
+    shift = np.where(interior, 0.5 * (left - right) / safe, 0.0)
+    h = u[1] - u[0]
+    peak[valid] = np.where(interior, centre - 0.125 * (left - right) ** 2 / safe, rows[r, i])
+    position[valid] = np.where(interior, u[inner] + shift * h, u[i]) ** 2
+    return peak, position
+
+
+def _history_factory(T_nodes, node_values, t_f):
+    """History function on any T grid, interpolated linearly between the nodes."""
+    from .opening import OpeningHistory
+
+    def factory(shape):
+        def history(T):
+            position = np.clip(np.searchsorted(T_nodes, T, side="right") - 1, 0, T_nodes.size - 2)
+            weight = (T - T_nodes[position]) / (T_nodes[position + 1] - T_nodes[position])
+            interpolated = {
+                key: (value[:, position] * (1.0 - weight) + value[:, position + 1] * weight).reshape(shape + T.shape)
+                for key, value in node_values.items()
+            }
+            t = t_f.reshape(shape)[..., None]
+            return OpeningHistory(T=np.broadcast_to(T, shape + T.shape), time_s=T * t, **interpolated)
+
+        return history
+
+    return factory
