@@ -13,10 +13,9 @@ import statistics
 import time
 
 import numpy as np
+from jsbchute import Canopy, mass_parameter, opening_force, solve_opening
 from scipy.integrate import quad
 from scipy.optimize import brentq
-
-from jsbchute import Canopy, mass_parameter, opening_force, solve_opening
 
 
 def random_cases(n, seed=1):

@@ -1,7 +1,6 @@
 """Shared fixtures: the paper's test canopy and its calculated tables."""
 
 import pytest
-
 from jsbchute import Canopy
 from jsbchute.paper import TEST_CANOPY, load_rows
 

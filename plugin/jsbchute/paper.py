@@ -25,7 +25,7 @@ from .porosity import TableIVPorosity
 
 #: The field tests' canopy as the paper's Tables I and II were computed:
 #: 28 ft, C_D = 0.75 on S_o, D_pmax = 0.70 D_o, L_s = D_o.
-TEST_CANOPY = dict(diameter_ft=28.0, cd=0.75, max_diameter_ratio=0.70)
+TEST_CANOPY = {"diameter_ft": 28.0, "cd": 0.75, "max_diameter_ratio": 0.70}
 
 #: Suspended weights of the field tests [lb].
 TEST_WEIGHTS_LB = (200, 440, 820)

@@ -107,12 +107,9 @@ class TableVPorosity:
     np.float64(0.0404)
     """
 
-    def __init__(self):
-        self._lines = [np.polyfit(*TABLE_V[h], 1) for h in TEST_ALTITUDES_FT]
-
     def __call__(self, sigma, velocity_fps):
         sigma, velocity = np.broadcast_arrays(np.asarray(sigma, float), np.asarray(velocity_fps, float))
-        at_altitudes = [np.polyval(line, velocity) for line in self._lines]
+        at_altitudes = [np.interp(velocity, *TABLE_V[altitude]) for altitude in TEST_ALTITUDES_FT]
         order = np.argsort(_TEST_SIGMAS)
         stacked = np.stack(at_altitudes, axis=-1)[..., order]
         sigmas = _TEST_SIGMAS[order]

@@ -46,10 +46,10 @@ def opening_summary(record):
     inputs = record["inputs"]
     lines = [
         f"Parachute opening, {record['solver']} solver (Heinrich 1972)",
-        f"  suspended weight {inputs['weight_lb']:.1f} lb, snatch velocity {inputs['velocity_fps']:.1f} ft/s, "
-        f"sigma {record['sigma']:.4f}",
-        f"  canopy D_o {inputs['diameter_ft']:.2f} ft, C_D {inputs['cd']:.3f}, D_pmax/D_o "
-        f"{inputs['max_diameter_ratio']:.3f}, L_s {inputs['line_length_ft']:.2f} ft, porosity {inputs['porosity']:.4f}",
+        (f"  suspended weight {inputs['weight_lb']:.1f} lb, snatch velocity {inputs['velocity_fps']:.1f} ft/s, "
+        f"sigma {record['sigma']:.4f}"),
+        (f"  canopy D_o {inputs['diameter_ft']:.2f} ft, C_D {inputs['cd']:.3f}, D_pmax/D_o "
+        f"{inputs['max_diameter_ratio']:.3f}, L_s {inputs['line_length_ft']:.2f} ft, porosity {inputs['porosity']:.4f}"),
     ]
     if not record["fills"]:
         lines.append(
@@ -71,8 +71,8 @@ def tables_report(comparison):
     """The paper's calculated Tables I and II beside this project's values."""
     header = (f"{'table':<6}{'W lb':>6}{'h ft':>8}{'v fps':>8}{'t_f paper':>11}{'t_f here':>10}{'diff %':>8}"
               f"{'F paper':>10}{'F here':>10}{'diff %':>8}")
-    lines = ["Tables I and II, calculated rows: paper vs this project "
-             "(28 ft canopy, C_D 0.75, D_pmax 0.70 D_o, Table IV porosity)", header]
+    lines = [("Tables I and II, calculated rows: paper vs this project "
+             "(28 ft canopy, C_D 0.75, D_pmax 0.70 D_o, Table IV porosity)"), header]
     for row, tf, dtf, force, dforce in zip(comparison.rows, comparison.filling_time_s,
                                           comparison.filling_time_error_percent, comparison.force_lbs,
                                           comparison.force_error_percent):

@@ -8,7 +8,6 @@ c = 0.0505 the filling time is about 6.7 % low and the forces 1-4 % off.
 
 import numpy as np
 import pytest
-
 from jsbchute import TableIVPorosity, solve_opening
 
 #: 13,000 and 21,000 ft rows: largest accepted difference, percent. The

@@ -2,8 +2,6 @@
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
-
 from jsbchute import (
     Canopy,
     InputError,
@@ -18,6 +16,7 @@ from jsbchute import (
 from jsbchute.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from jsbchute.canopy import apparent_mass, included_mass
 from jsbchute.opening import ADDED_MASS_CONSTANT, DRAG_CONSTANT, MASS_CONSTANT
+from scipy.integrate import solve_ivp
 
 
 def test_mass_constant_is_the_scale_over_sea_level_density():
@@ -174,16 +173,16 @@ def test_filling_time_rises_with_drag_coefficient_and_volume():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    (dict(weight_lb=-5), "weight_lb = -5 lb is outside the accepted range (0, inf) lb"),
-    (dict(velocity_fps=0), "velocity_fps = 0 ft/s is outside the accepted range (0, inf) ft/s"),
-    (dict(porosity=0.5), "porosity = 0.5 is outside the accepted range [0, 0.454545)"),
-    (dict(altitude_ft=150000), "altitude_ft = 150000 ft is outside the accepted range [-5000, 100000] ft"),
-    (dict(altitude_ft=None, sigma=2.0), "sigma = 2 is outside the accepted range [0.0139, 1.1548]"),
-    (dict(weight_lb=[200, np.nan]), "weight_lb = nan lb is outside"),
-    (dict(solver="euler"), "solver = 'euler' is not known; accepted: closed, numerical"),
+    ({"weight_lb": -5}, "weight_lb = -5 lb is outside the accepted range (0, inf) lb"),
+    ({"velocity_fps": 0}, "velocity_fps = 0 ft/s is outside the accepted range (0, inf) ft/s"),
+    ({"porosity": 0.5}, "porosity = 0.5 is outside the accepted range [0, 0.454545)"),
+    ({"altitude_ft": 150000}, "altitude_ft = 150000 ft is outside the accepted range [-5000, 100000] ft"),
+    ({"altitude_ft": None, "sigma": 2.0}, "sigma = 2 is outside the accepted range [0.0139, 1.1548]"),
+    ({"weight_lb": [200, np.nan]}, "weight_lb = nan lb is outside"),
+    ({"solver": "euler"}, "solver = 'euler' is not known; accepted: closed, numerical"),
 ])
 def test_bad_input_names_parameter_value_and_range(kwargs, message, test_canopy):
-    arguments = dict(weight_lb=200, velocity_fps=250, canopy=test_canopy, porosity=0.05, altitude_ft=13000)
+    arguments = {"weight_lb": 200, "velocity_fps": 250, "canopy": test_canopy, "porosity": 0.05, "altitude_ft": 13000}
     arguments.update(kwargs)
     with pytest.raises(InputError) as error:
         solve_opening(**arguments)

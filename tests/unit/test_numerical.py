@@ -1,0 +1,98 @@
+"""Unit tests of the direct integration of eqns 1 and 3."""
+
+import numpy as np
+import pytest
+from jsbchute import Canopy, InputError, TableIVPorosity, solve_opening
+from jsbchute.paper import load_rows
+
+#: Largest accepted difference between the numerical and the closed solutions of
+#: Tables I and II's rows, gravity off and n = 1 (measured: filling time up to
+#: 2.8 %, force up to 3.6 %, both at 440 lb, 21,000 ft). This is the cost of the
+#: paper's curve fits: d = (2 D_o/pi) T^(2/3) for eqn 2, the air mass 11.25 T
+#: for eqns 8 + 9, and 120 for 118.85.
+CURVE_FIT_FILLING_TIME_PERCENT = 3.0
+CURVE_FIT_FORCE_PERCENT = 4.0
+
+
+@pytest.mark.parametrize("weight", [200, 440])
+def test_numerical_lies_within_the_curve_fits_of_closed(weight, test_canopy):
+    rows = [r for r in load_rows("calculated") if r.weight_lb == weight]
+    kwargs = {"altitude_ft": np.array([r.altitude_ft for r in rows])}
+    velocities = np.array([r.velocity_fps for r in rows])
+    closed = solve_opening(weight, velocities, test_canopy, TableIVPorosity(weight), **kwargs)
+    numerical = solve_opening(weight, velocities, test_canopy, TableIVPorosity(weight), solver="numerical", **kwargs)
+    tf = 100 * (numerical.filling_time_s / closed.filling_time_s - 1)
+    force = 100 * (numerical.peak_force_lbs / closed.peak_force_lbs - 1)
+    assert np.abs(tf).max() < CURVE_FIT_FILLING_TIME_PERCENT, tf.round(2)
+    assert np.abs(force).max() < CURVE_FIT_FORCE_PERCENT, force.round(2)
+
+
+def test_converged_in_steps(test_canopy):
+    coarse = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical", steps=100)
+    fine = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical", steps=800)
+    assert coarse.filling_time_s == pytest.approx(float(fine.filling_time_s), rel=1e-5)
+    assert coarse.peak_force_lbs == pytest.approx(float(fine.peak_force_lbs), rel=1e-4)
+
+
+def test_volume_reaches_max_volume_at_filling_time(test_canopy):
+    """Integrate eqn 3 independently at the solver's t_f and velocity history."""
+    from jsbchute.canopy import inlet_diameter, projected_diameter
+
+    s = solve_opening(440, 300, test_canopy, 0.051, altitude_ft=13000, solver="numerical")
+    T = np.linspace(0.0, 1.0, 4001)
+    v = s.history(T).velocity_fps
+    c = 0.051
+    inflow = (1 + 2.2 * c * T - T) * v * np.pi * inlet_diameter(28.0, 28.0, T) ** 2 / 4
+    outflow = 1.1 * c * v * np.pi * projected_diameter(28.0, T) ** 2 / 2
+    volume = float(s.filling_time_s) * np.trapezoid(inflow - outflow, T)
+    assert volume == pytest.approx(float(test_canopy.max_volume_ft3), rel=1e-4)
+
+
+def test_force_terms_add_up_with_gravity(test_canopy):
+    s = solve_opening(440, 250, test_canopy, 0.051, altitude_ft=13000, solver="numerical", gravity=True,
+                      flight_path_angle_deg=30.0, canopy_weight_lb=20.0)
+    h = s.history()
+    along_path = h.drag_lbs + h.mass_rate_lbs + h.inertia_lbs + h.weight_lbs
+    # The tension also has a small component normal to the path (gravity turns the path).
+    assert np.all(h.force_lbs >= along_path - 1e-6)
+    np.testing.assert_allclose(h.force_lbs, along_path, rtol=0.01, atol=1e-6)
+
+
+def test_gravity_on_a_vertical_descent_adds_weight(test_canopy):
+    flat = solve_opening(200, 250, test_canopy, 0.05, altitude_ft=13000, solver="numerical")
+    down = solve_opening(200, 250, test_canopy, 0.05, altitude_ft=13000, solver="numerical", gravity=True,
+                         flight_path_angle_deg=90.0)
+    # Falling straight down, gravity keeps the speed up: longer travel per unit time, more force.
+    assert down.peak_force_lbs > flat.peak_force_lbs
+    assert down.filling_time_s < flat.filling_time_s
+
+
+def test_slower_area_growth_delays_the_peak(test_canopy):
+    linear = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical")
+    quadratic = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical", area_exponent=2.0)
+    assert quadratic.peak_time_s / quadratic.filling_time_s > linear.peak_time_s / linear.filling_time_s
+
+
+def test_numerical_cannot_fill_with_very_porous_cloth(test_canopy):
+    s = solve_opening(200, 175, test_canopy, [0.05, 0.4], altitude_ft=6000, solver="numerical")
+    assert s.fills.tolist() == [True, False]
+
+
+def test_numerical_broadcasts_like_closed():
+    canopy = Canopy(np.array([24.0, 28.0]), 0.75, 0.70)
+    s = solve_opening(np.array([200.0, 440.0])[:, None], 300.0, canopy, 0.05, altitude_ft=13000, solver="numerical")
+    one = solve_opening(440.0, 300.0, Canopy(28.0, 0.75, 0.70), 0.05, altitude_ft=13000, solver="numerical")
+    assert s.peak_force_lbs.shape == (2, 2)
+    assert s.peak_force_lbs[1, 1] == pytest.approx(float(one.peak_force_lbs), rel=1e-9)
+
+
+@pytest.mark.parametrize("option, value", [("area_exponent", 0.5), ("flight_path_angle_deg", 120.0),
+                                           ("canopy_weight_lb", -1.0)])
+def test_bad_numerical_options(option, value, test_canopy):
+    with pytest.raises(InputError, match=option):
+        solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical", **{option: value})
+
+
+def test_numerical_options_refused_by_closed(test_canopy):
+    with pytest.raises(InputError, match="numerical solver only"):
+        solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, gravity=True)
