@@ -168,13 +168,14 @@ def _filling_time(case, steps):
         f_high[active] = np.where(~up & (side[active] == -1), f_high[active] / 2, np.where(up, f, f_high[active]))
         side[active] = np.where(up, 1, -1)
         t[active] = guess
-        done = (high[active] - low[active] <= 1e-11 * high[active]) | (np.abs(f) <= 1e-11 * case.max_volume[active])
+        done = (high[active] - low[active] <= 1e-10 * high[active]) | (np.abs(f) <= 1e-10 * case.max_volume[active])
         active = active[~done]
     return t
 
 
 def solve_numerical(weight_lb, velocity_fps, sigma, porosity, canopy, *, gravity=False,
-                    flight_path_angle_deg=0.0, canopy_weight_lb=0.0, area_exponent=1.0, steps=100):
+                    flight_path_angle_deg=0.0, canopy_weight_lb=0.0, area_exponent=1.0, steps=60,
+                    filling_time_s=None):
     """Filling time and opening force from eqns 1 and 3 integrated directly.
 
     Parameters
@@ -193,7 +194,11 @@ def solve_numerical(weight_lb, velocity_fps, sigma, porosity, canopy, *, gravity
     area_exponent : float or array_like
         n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
     steps : int
-        Runge-Kutta steps from snatch to full inflation.
+        Runge-Kutta steps from snatch to full inflation (60 give the peak force
+        to about 1e-4 and the filling time to 1e-6).
+    filling_time_s : float or array_like, optional
+        Integrate with this t_f [s] instead of solving eqn 3 for it, for
+        example to follow another model's filling time with these mass terms.
 
     Returns
     -------
@@ -208,7 +213,11 @@ def solve_numerical(weight_lb, velocity_fps, sigma, porosity, canopy, *, gravity
     steps = int(check_range("steps", steps, 20, 100000))
     case = _Case(weight_lb, velocity_fps, sigma, porosity, canopy, gravity,
                  flight_path_angle_deg, canopy_weight_lb, area_exponent)
-    t_f = _filling_time(case, steps)
+    if filling_time_s is None:
+        t_f = _filling_time(case, steps)
+    else:
+        t_f = np.broadcast_to(check_range("filling_time_s", filling_time_s, 0.0, np.inf, "s",
+                                          low_inclusive=False), case.v0.shape).astype(float)
     filled = np.isfinite(t_f)
     n = t_f.size
     u_nodes = np.linspace(0.0, 1.0, steps + 1)

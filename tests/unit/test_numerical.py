@@ -28,7 +28,7 @@ def test_numerical_lies_within_the_curve_fits_of_closed(weight, test_canopy):
 
 
 def test_converged_in_steps(test_canopy):
-    coarse = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical", steps=100)
+    coarse = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical")
     fine = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical", steps=800)
     assert coarse.filling_time_s == pytest.approx(float(fine.filling_time_s), rel=1e-5)
     assert coarse.peak_force_lbs == pytest.approx(float(fine.peak_force_lbs), rel=1e-4)

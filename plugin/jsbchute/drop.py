@@ -1,0 +1,490 @@
+"""Drop trajectories: a JSBSim payload model stepped through release, deployment,
+snatch, inflation and descent, with the opening model's forces injected.
+
+Phases
+------
+``freefall``: from release until a run-script event sets ``parachute/deploy-cmd``.
+``deploying``: the deployment bag is taken to stay with the air, so the lines pay
+out at the air-relative speed; snatch comes when the air-relative distance since
+the command reaches the line length ``parachute/line-length-ft``.
+``inflating``: from snatch for the filling time t_f, which the opening model
+(:func:`jsbchute.opening.solve_opening`) gives at the snatch conditions that
+JSBSim reports: sigma, air-relative speed, flight-path angle.
+``descending``: the full canopy's drag until ground contact (``landed``).
+
+The force on the system during inflation
+----------------------------------------
+Payload (mass m_s), canopy (m_p) and the included and apparent air masses
+(m_i, m_a of eqns 8 and 9, together m_air) are taken to move with one velocity
+v (eqn 1's assumption). JSBSim integrates the rigid body of mass
+M_b = m_s + m_p under gravity, its own aerodynamics F_b (the payload's drag)
+and the parachute's external forces E. Eqn 1 extended by gravity and the
+payload's drag, for the whole system, reads in vector form
+
+    (M_b + m_air) a = M_b g + F_b - D e_v - (dm_air/dt) v e_v,
+
+with e_v the unit vector of the air-relative velocity, D = 1/2 rho v^2 (C_D S)(T)
+the canopy drag and (dm_air/dt) v the momentum given per second to air that
+starts at rest relative to the wind. For JSBSim's body to have that same
+acceleration a, the parachute must apply
+
+    E = -(D + (dm_air/dt) v) e_v - m_air a,
+
+where a follows, from the instantaneous state, from the first equation. Split
+along and across the path (a = a_t e_v + a_n):
+
+* along the path (JSBSim WIND frame, against the air-relative velocity):
+  ``parachute-drag`` = D, computed by JSBSim itself from its qbar and
+  ``parachute/drag-area-ft2``, and ``parachute-mass`` =
+  (dm_air/dt) v + m_air a_t, with a_t = (M_b g.e_v - D_b - D - (dm_air/dt) v) / M;
+* across the path (LOCAL north-east-down frame): ``parachute-normal`` =
+  -m_air a_n, with a_n = M_b g_n / M, g_n the part of g normal to e_v
+  (the payload's aerodynamic side force is neglected here).
+
+The force on the payload, the riser tension, is F = |m_s (a - g) - F_b,payload|;
+with gravity off and no payload drag this is eqn 1's -m_s dv/dt. With m_air = 0
+the equations are those of a point mass with drag, and with g = 0 and a
+horizontal path they are eqn 1 itself. After t_f the air masses are taken as
+settled (their rate is zero and, as in the paper, the model of the opening
+ends), and only the full canopy's drag acts until ground contact.
+"""
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import jsbsim
+import numpy as np
+
+from .atmosphere import STANDARD_GRAVITY
+from .canopy import Canopy, apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
+from .errors import InputError
+from .opening import solve_opening
+
+#: Canopy properties every parachute model must declare.
+CANOPY_PROPERTIES = {
+    "diameter_ft": "parachute/diameter-ft",
+    "cd": "parachute/cd",
+    "max_diameter_ratio": "parachute/max-diameter-ratio",
+    "line_length_ft": "parachute/line-length-ft",
+    "porosity": "parachute/porosity",
+    "weight_lbs": "parachute/weight-lbs",
+}
+DEPLOY_COMMAND = "parachute/deploy-cmd"
+DRAG_AREA = "parachute/drag-area-ft2"
+MASS_FORCE = "external_reactions/parachute-mass/magnitude"
+NORMAL_FORCE = "external_reactions/parachute-normal"
+
+#: Columns of a drop's time history.
+HISTORY_COLUMNS = (
+    "time_s", "phase", "latitude_deg", "longitude_deg", "altitude_ft", "v_north_fps", "v_east_fps", "v_down_fps",
+    "airspeed_fps", "dynamic_pressure_psf", "sigma", "T", "drag_area_ft2", "parachute_force_lbs", "load_factor_g",
+)
+#: History rows are kept at every step from deployment to full inflation, and
+#: every this many steps otherwise.
+COARSE_RECORD_EVERY = 12
+
+
+def jsbsim_root():
+    """The JSBSim root directory holding ``aircraft/``, ``systems/`` and ``scripts/``.
+
+    In a source checkout it is the repository root; an installed package
+    carries a copy in ``jsbchute/jsbsim_root``.
+    """
+    source = Path(__file__).resolve().parents[2]
+    if (source / "aircraft").is_dir() and (source / "scripts").is_dir():
+        return source
+    return Path(__file__).resolve().parent / "jsbsim_root"
+
+
+class DropError(InputError):
+    """A drop that could not be set up or did not reach snatch; ``result`` has what was simulated."""
+
+    def __init__(self, message, result=None):
+        super().__init__(message)
+        self.result = result
+
+
+@dataclass
+class DropResult:
+    """A finished (or stopped) drop: its summary and its time history."""
+
+    summary: dict
+    history: dict = field(repr=False)
+
+    @property
+    def status(self):
+        return self.summary["status"]
+
+
+class _Recorder:
+    """Time-history rows, stored as lists and turned into arrays at the end."""
+
+    def __init__(self):
+        self.rows = {name: [] for name in HISTORY_COLUMNS}
+
+    def add(self, **values):
+        for name in HISTORY_COLUMNS:
+            self.rows[name].append(values[name])
+
+    def arrays(self):
+        return {name: np.asarray(values) for name, values in self.rows.items()}
+
+
+def _read_canopy(fdm, source):
+    missing = [name for name in CANOPY_PROPERTIES.values() if not fdm.get_property_manager().hasNode(name)]
+    for name in (DEPLOY_COMMAND, DRAG_AREA, MASS_FORCE, NORMAL_FORCE + "/magnitude"):
+        if not fdm.get_property_manager().hasNode(name):
+            missing.append(name)
+    if missing:
+        raise DropError(
+            f"{source}: the model lacks the parachute propert{'y' if len(missing) == 1 else 'ies'} "
+            f"{', '.join(missing)}; include systems/parachute-flat28.xml (or a copy with your canopy's figures) "
+            "and the external reactions of systems/parachute-reactions.xml"
+        )
+    return {key: fdm[name] for key, name in CANOPY_PROPERTIES.items()}
+
+
+class Drop:
+    """A parachute drop in JSBSim, from a run script.
+
+    Parameters
+    ----------
+    script : str or Path
+        A JSBSim run script (``<runscript>`` using a model with a parachute
+        system); relative paths are taken from the current directory, then
+        from the JSBSim root.
+    solver : {"closed", "numerical"}
+        Opening model giving t_f at snatch: ``closed`` (default), the paper's
+        closed form; ``numerical``, eqns 1 and 3 integrated with the drop's own
+        mass terms and gravity along the snatch flight path (about 0.1 s more
+        per drop).
+    root : Path, optional
+        JSBSim root directory; defaults to :func:`jsbsim_root`.
+    planet : Path, optional
+        A JSBSim planet file to load instead of the Earth (for example one with
+        a tiny GM, to check a gravity-free deployment).
+
+    Examples
+    --------
+    >>> result = Drop("scripts/flat28-200lb-13000ft.xml").run()   # doctest: +SKIP
+    >>> result.summary["peak_force_lbs"]                          # doctest: +SKIP
+    """
+
+    def __init__(self, script, solver="closed", root=None, planet=None):
+        self.root = Path(root) if root else jsbsim_root()
+        path = Path(script)
+        if not path.is_file() and (self.root / path).is_file():
+            path = self.root / path
+        if not path.is_file():
+            raise DropError(f"run script {script} does not exist (looked in . and {self.root})")
+        self.script = path.resolve()
+        self.solver = solver
+        self.planet = planet
+
+    @classmethod
+    def from_options(cls, model, altitude_ft, velocity_fps, heading_deg=0.0, deploy_delay_s=1.0,
+                     directory=None, **kwargs):
+        """A drop released level at ``altitude_ft`` and ``velocity_fps``, deployed ``deploy_delay_s`` later.
+
+        The run script is written to ``directory`` (a temporary one by default)
+        and run like any other.
+        """
+        for name, value, low, high in (("altitude_ft", altitude_ft, 50.0, 100000.0),
+                                       ("velocity_fps", velocity_fps, 1.0, 2000.0),
+                                       ("deploy_delay_s", deploy_delay_s, 0.0, 600.0)):
+            if not low <= value <= high:
+                raise DropError(f"{name} = {value:g} is outside the accepted range [{low:g}, {high:g}]")
+        directory = Path(directory or tempfile.mkdtemp(prefix="jsbchute-"))
+        directory.mkdir(parents=True, exist_ok=True)
+        init = directory / "release.xml"
+        init.write_text(release_initialization(altitude_ft, velocity_fps, heading_deg))
+        script = directory / "drop.xml"
+        script.write_text(drop_script(model, init, deploy_delay_s))
+        return cls(script, **kwargs)
+
+    def _load(self):
+        # JSBSim prints a banner when it starts unless told not to.
+        os.environ.setdefault("JSBSIM_DEBUG", "0")
+        fdm = jsbsim.FGFDMExec(str(self.root))
+        fdm.set_debug_level(0)
+        if self.planet is not None and not fdm.load_planet(str(self.planet), False):
+            raise DropError(f"planet file {self.planet} could not be loaded")
+        try:
+            loaded = fdm.load_script(str(self.script))
+        except Exception as error:  # JSBSim raises its own error types for XML it cannot read
+            raise DropError(f"run script {self.script} could not be loaded: {str(error).strip()}") from None
+        if not loaded:
+            raise DropError(f"run script {self.script} could not be loaded (does its model exist under "
+                            f"{self.root / 'aircraft'}?)")
+        fdm.run_ic()
+        return fdm
+
+    def run(self, max_time_s=3600.0):
+        """Run the drop to ground contact; returns a :class:`DropResult`.
+
+        Raises :class:`DropError` (with the partial result attached) when the
+        model lacks a parachute, the deployment never comes, or the payload
+        lands before snatch.
+        """
+        fdm = self._load()
+        canopy_values = _read_canopy(fdm, self.script)
+        return _Simulation(fdm, canopy_values, self.solver, self.script).run(max_time_s)
+
+
+class _Simulation:
+    """The step loop of one drop."""
+
+    def __init__(self, fdm, canopy_values, solver, source):
+        self.fdm = fdm
+        self.solver = solver
+        self.source = source
+        self.canopy_values = canopy_values
+        self.canopy = Canopy(canopy_values["diameter_ft"], canopy_values["cd"],
+                             canopy_values["max_diameter_ratio"], canopy_values["line_length_ft"])
+        self.body_mass = fdm["inertia/mass-slugs"]
+        self.canopy_mass = canopy_values["weight_lbs"] / STANDARD_GRAVITY
+        self.payload_mass = self.body_mass - self.canopy_mass
+        self.recorder = _Recorder()
+        self.release = (fdm["position/lat-geod-deg"], fdm["position/long-gc-deg"], fdm["position/h-sl-ft"],
+                        fdm["simulation/sim-time-sec"])
+        self.phase = "freefall"
+        self.events = {}
+        self.peak = (0.0, math.nan)
+        self.filling_time = None
+        self.landed = False
+
+    def run(self, max_time_s):
+        fdm = self.fdm
+        self.max_time_s = max_time_s
+        self.step = 0
+        # Free fall until a script event commands deployment.
+        while fdm[DEPLOY_COMMAND] < 0.5:
+            if self._landed_or_stopped(coarse=True):
+                return self._finish("landed before snatch" if self.landed else self.stop_reason)
+        self.phase = "deploying"
+        self.events["deploy_time_s"] = fdm["simulation/sim-time-sec"]
+        line_paid_out = 0.0
+        dt = fdm["simulation/dt"]
+        while line_paid_out < self.canopy_values["line_length_ft"]:
+            line_paid_out += fdm["velocities/vt-fps"] * dt
+            if self._landed_or_stopped(coarse=False):
+                return self._finish("landed before snatch" if self.landed else self.stop_reason)
+        filling_time = self._snatch(fdm["simulation/sim-time-sec"])
+        if filling_time is None:
+            self._record(0.0)
+            return self._finish("does not fill")
+        self.filling_time = filling_time
+        while (T := (fdm["simulation/sim-time-sec"] - self.events["snatch_time_s"]) / filling_time) < 1.0:
+            force = self._apply_inflation(T, filling_time)
+            if self._landed_or_stopped(coarse=False, force=force):
+                return self._finish("ok" if self.landed else self.stop_reason)
+        self._set_full_canopy()
+        while not self._landed_or_stopped(coarse=True):
+            pass
+        return self._finish("ok" if self.landed else self.stop_reason)
+
+    def _landed_or_stopped(self, coarse, force=None):
+        """Record, check for ground contact, and advance one step; True when the drop is over."""
+        fdm = self.fdm
+        if not coarse or self.step % COARSE_RECORD_EVERY == 0:
+            self._record(self._riser_force_without_air_mass() if force is None else force)
+        self.landed = fdm["contact/unit/WOW"] >= 0.5
+        if self.landed:
+            self._record(self._riser_force_without_air_mass() if force is None else force)
+            if self.phase == "descending":
+                self.phase = "landed"
+            return True
+        if fdm["simulation/sim-time-sec"] > self.max_time_s:
+            self.stop_reason = "time limit reached before ground contact"
+            return True
+        self.step += 1
+        if not fdm.run():
+            self.stop_reason = ("deployment never commanded" if self.phase == "freefall"
+                                else "script ended before ground contact")
+            return True
+        return False
+
+    def _air_velocity(self):
+        fdm = self.fdm
+        return np.array([
+            fdm["velocities/v-north-fps"] - fdm["atmosphere/total-wind-north-fps"],
+            fdm["velocities/v-east-fps"] - fdm["atmosphere/total-wind-east-fps"],
+            fdm["velocities/v-down-fps"] - fdm["atmosphere/total-wind-down-fps"],
+        ])
+
+    def _snatch(self, time):
+        fdm = self.fdm
+        air = self._air_velocity()
+        speed = float(np.linalg.norm(air))
+        sigma = fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"]
+        gamma = math.degrees(math.asin(air[2] / speed))
+        options = {"gravity": True, "flight_path_angle_deg": gamma,
+                   "canopy_weight_lb": self.canopy_values["weight_lbs"]} if self.solver == "numerical" else {}
+        opening = solve_opening(self.payload_mass * STANDARD_GRAVITY, speed, self.canopy,
+                                self.canopy_values["porosity"], sigma=sigma, solver=self.solver, **options)
+        self.events.update(snatch_time_s=time, snatch_altitude_ft=fdm["position/h-sl-ft"],
+                           snatch_velocity_fps=speed, snatch_sigma=sigma, snatch_flight_path_deg=gamma,
+                           filling_time_s=float(opening.filling_time_s) if opening.fills else None,
+                           predicted_peak_force_lbs=float(opening.peak_force_lbs) if opening.fills else None)
+        if not opening.fills:
+            return None
+        self.phase = "inflating"
+        return float(opening.filling_time_s)
+
+    def _apply_inflation(self, T, filling_time):
+        """Set the parachute forces for dimensionless time T; returns the riser force [lb]."""
+        fdm = self.fdm
+        rho = fdm["atmosphere/rho-slugs_ft3"]
+        D_o = self.canopy_values["diameter_ft"]
+        air_mass = float(included_mass(rho, D_o, T) + apparent_mass(rho, D_o, T))
+        air_mass_rate = float(included_mass_slope(rho, D_o, T) + apparent_mass_slope(rho, D_o, T)) / filling_time
+        drag_area = float(self.canopy.drag_area_ft2) * T
+        fdm[DRAG_AREA] = drag_area
+        air = self._air_velocity()
+        speed = float(np.linalg.norm(air))
+        e_v = air / speed
+        drag = fdm["aero/qbar-psf"] * drag_area
+        body_drag = fdm["forces/fwx-aero-lbs"]
+        g = np.array([0.0, 0.0, fdm["accelerations/gravity-ft_sec2"]])
+        total_mass = self.body_mass + air_mass
+        g_along = float(g @ e_v)
+        a_along = (self.body_mass * g_along - body_drag - drag - air_mass_rate * speed) / total_mass
+        a_normal = self.body_mass * (g - g_along * e_v) / total_mass
+        fdm[MASS_FORCE] = air_mass_rate * speed + air_mass * a_along
+        normal = -air_mass * a_normal
+        magnitude = float(np.linalg.norm(normal))
+        fdm[NORMAL_FORCE + "/magnitude"] = magnitude
+        if magnitude > 0.0:
+            for axis, component in zip("xyz", normal / magnitude):
+                fdm[f"{NORMAL_FORCE}/{axis}"] = component
+        acceleration = a_along * e_v + a_normal
+        riser = self.payload_mass * (acceleration - g) + body_drag * e_v
+        return self._track_peak(float(np.linalg.norm(riser)))
+
+    def _set_full_canopy(self):
+        fdm = self.fdm
+        fdm[DRAG_AREA] = float(self.canopy.drag_area_ft2)
+        fdm[MASS_FORCE] = 0.0
+        fdm[NORMAL_FORCE + "/magnitude"] = 0.0
+        self.phase = "descending"
+        self.events["full_inflation_time_s"] = fdm["simulation/sim-time-sec"]
+
+    def _riser_force_without_air_mass(self):
+        """Riser force with the canopy drag alone: the payload's share m_s / M_b of it [lb]."""
+        drag = self.fdm["aero/qbar-psf"] * self.fdm[DRAG_AREA]
+        return self._track_peak(drag * self.payload_mass / self.body_mass)
+
+    def _track_peak(self, force):
+        if force > self.peak[0]:
+            self.peak = (force, self.fdm["simulation/sim-time-sec"])
+        return force
+
+    def _record(self, force):
+        fdm = self.fdm
+        time = fdm["simulation/sim-time-sec"]
+        T = 0.0
+        if self.filling_time:
+            T = min(max((time - self.events["snatch_time_s"]) / self.filling_time, 0.0), 1.0)
+        self.recorder.add(
+            time_s=time, phase=self.phase, latitude_deg=fdm["position/lat-geod-deg"],
+            longitude_deg=fdm["position/long-gc-deg"], altitude_ft=fdm["position/h-sl-ft"],
+            v_north_fps=fdm["velocities/v-north-fps"], v_east_fps=fdm["velocities/v-east-fps"],
+            v_down_fps=fdm["velocities/v-down-fps"], airspeed_fps=fdm["velocities/vt-fps"],
+            dynamic_pressure_psf=fdm["aero/qbar-psf"],
+            sigma=fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"], T=T,
+            drag_area_ft2=fdm[DRAG_AREA], parachute_force_lbs=force,
+            load_factor_g=force / (self.payload_mass * STANDARD_GRAVITY),
+        )
+
+    def _finish(self, status):
+        history = self.recorder.arrays()
+        summary = self._summary(status, history)
+        result = DropResult(summary, history)
+        if status in ("ok", "does not fill"):
+            return result
+        raise DropError(f"{self.source}: {status}; {_advice(status)}", result)
+
+    def _summary(self, status, history):
+        fdm = self.fdm
+        lat0, lon0, h0, t0 = self.release
+        weight = self.payload_mass * STANDARD_GRAVITY
+        landed = status == "ok"
+        descending = history["phase"] == "descending"
+        descent_rate = float(history["v_down_fps"][descending][-1]) if landed and descending.any() else None
+        summary = {
+            "status": status,
+            "script": str(self.source),
+            "solver": self.solver,
+            "release_time_s": t0, "release_latitude_deg": lat0, "release_longitude_deg": lon0,
+            "release_altitude_ft": h0,
+            "deploy_time_s": self.events.get("deploy_time_s"),
+            "snatch_time_s": self.events.get("snatch_time_s"),
+            "snatch_altitude_ft": self.events.get("snatch_altitude_ft"),
+            "snatch_velocity_fps": self.events.get("snatch_velocity_fps"),
+            "snatch_sigma": self.events.get("snatch_sigma"),
+            "snatch_flight_path_deg": self.events.get("snatch_flight_path_deg"),
+            "filling_time_s": self.events.get("filling_time_s"),
+            "peak_force_lbs": self.peak[0] if self.peak[0] > 0 else None,
+            "peak_load_factor_g": self.peak[0] / weight if self.peak[0] > 0 else None,
+            "peak_time_s": None if math.isnan(self.peak[1]) else self.peak[1],
+            "descent_rate_fps": descent_rate,
+            "landing_time_s": fdm["simulation/sim-time-sec"] if landed else None,
+            "landing_latitude_deg": fdm["position/lat-geod-deg"] if landed else None,
+            "landing_longitude_deg": fdm["position/long-gc-deg"] if landed else None,
+            "drift_ft": _ground_distance_ft(lat0, lon0, fdm["position/lat-geod-deg"], fdm["position/long-gc-deg"])
+            if landed else None,
+            "weight_lb": weight,
+            "canopy": {key: self.canopy_values[key] for key in
+                       ("diameter_ft", "cd", "max_diameter_ratio", "porosity", "line_length_ft")},
+        }
+        summary["canopy"]["weight_lbs"] = self.canopy_values["weight_lbs"]
+        return summary
+
+
+def _advice(status):
+    return {
+        "deployment never commanded": "add an <event> that sets parachute/deploy-cmd to 1",
+        "landed before snatch": "deploy earlier or release higher",
+        "script ended before ground contact": "raise the script's end time",
+        "time limit reached before ground contact": "check the model's drag and the release altitude",
+    }[status]
+
+
+def _ground_distance_ft(lat0, lon0, lat1, lon1):
+    """Great-circle distance [ft] on a sphere of the WGS84 mean radius."""
+    radius_ft = 6371008.8 / 0.3048
+    p0, p1 = math.radians(lat0), math.radians(lat1)
+    dlat, dlon = p1 - p0, math.radians(lon1 - lon0)
+    h = math.sin(dlat / 2) ** 2 + math.cos(p0) * math.cos(p1) * math.sin(dlon / 2) ** 2
+    return 2 * radius_ft * math.asin(math.sqrt(h))
+
+
+def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0):
+    """A JSBSim initialization file: level release at the given altitude, speed and heading."""
+    return f"""<?xml version="1.0"?>
+<initialize name="release">
+  <ubody unit="FT/SEC">{velocity_fps:.6g}</ubody>
+  <latitude unit="DEG">{latitude_deg:.8g}</latitude>
+  <longitude unit="DEG">{longitude_deg:.8g}</longitude>
+  <psi unit="DEG">{heading_deg:.6g}</psi>
+  <altitude unit="FT">{altitude_ft:.6g}</altitude>
+</initialize>
+"""
+
+
+def drop_script(model, initialization, deploy_delay_s):
+    """A JSBSim run script: release at t = 0, deployment ``deploy_delay_s`` later."""
+    return f"""<?xml version="1.0"?>
+<runscript name="jsbchute drop of {model}">
+  <use aircraft="{model}" initialize="{Path(initialization).resolve()}"/>
+  <run start="0.0" end="3600" dt="0.00833333">
+    <event name="deploy">
+      <condition>simulation/sim-time-sec ge {deploy_delay_s:.6g}</condition>
+      <set name="parachute/deploy-cmd" value="1"/>
+    </event>
+  </run>
+</runscript>
+"""

@@ -1,0 +1,26 @@
+<?xml version="1.0"?>
+<!--
+  Canopy of the USAF field tests analysed by Heinrich (1972): a 28 ft solid flat
+  circular parachute. jsbchute reads these properties at snatch; include this
+  system (or a copy with your canopy's figures) and the external reactions of
+  systems/parachute-reactions.xml to give any JSBSim model a parachute.
+
+  Convention: the model's own mass balance includes the packed canopy;
+  parachute/weight-lbs says how much of it is canopy and lines.
+-->
+<system name="parachute">
+  <!-- Nominal diameter D_o and drag coefficient on S_o = pi D_o^2 / 4. -->
+  <property value="28.0">parachute/diameter-ft</property>
+  <property value="0.75">parachute/cd</property>
+  <!-- D_pmax / D_o as the paper's Tables I and II were computed (section 9). -->
+  <property value="0.70">parachute/max-diameter-ratio</property>
+  <property value="28.0">parachute/line-length-ft</property>
+  <!-- Effective porosity c (Table IV, 13,000 ft); scripts may set it per test. -->
+  <property value="0.050">parachute/porosity</property>
+  <!-- The paper neglects the canopy weight (W_p << W_s) and does not give it. -->
+  <property value="0.0">parachute/weight-lbs</property>
+  <!-- Command, set by run-script events. -->
+  <property value="0">parachute/deploy-cmd</property>
+  <!-- State, written by jsbchute: drag area (C_D S)(T) used by parachute-drag. -->
+  <property value="0">parachute/drag-area-ft2</property>
+</system>
