@@ -21,6 +21,9 @@
   <property value="0.0">parachute/weight-lbs</property>
   <!-- Command, set by run-script events. -->
   <property value="0">parachute/deploy-cmd</property>
+  <!-- Written by jsbchute before snatch: distance from the releasing aircraft, which flies on
+       level at the release velocity, for static-line deployment events. -->
+  <property value="0">parachute/aircraft-distance-ft</property>
   <!-- State, written by jsbchute: drag area (C_D S)(T) used by parachute-drag. -->
   <property value="0">parachute/drag-area-ft2</property>
 </system>

@@ -2,7 +2,15 @@
 <fdm_config name="flat28-200lb" version="2.0" release="BETA">
   <fileheader>
     <author>jsbchute</author>
-    <description>200 lb test vehicle under a 28 ft solid flat circular parachute</description>
+    <filecreationdate>2026-12-14</filecreationdate>
+    <description>200 lb suspended weight under a 28 ft solid flat circular parachute: a test
+      vehicle of the USAF field tests tabulated by Heinrich (1972), Table I.</description>
+    <reference refID="Heinrich 1972" author="H. G. Heinrich"
+      title="A linearised theory of parachute opening dynamics, The Aeronautical Journal 76 (744)"
+      date="December 1972"/>
+    <note>The paper gives the suspended weight and the canopy; the vehicle's shape is not given.
+      It is modelled as a cylinder 2 ft across and 3 ft long (inertia of a uniform cylinder) with a
+      bluff-body drag coefficient of 0.8 on its 3.14 ft^2 frontal area.</note>
   </fileheader>
   <metrics>
     <wingarea unit="FT2">3.14</wingarea>
@@ -40,5 +48,7 @@
         </product>
       </function>
     </axis>
+    <!-- A bluff body with its riser at the CG: no aerodynamic moments. -->
+    <axis name="PITCH"/>
   </aerodynamics>
 </fdm_config>

@@ -2,6 +2,8 @@
 
 from .atmosphere import density_ratio
 from .canopy import Canopy
+from .drop import Drop, DropError, DropResult
+from .drop_output import write_outputs
 from .errors import InputError
 from .opening import (
     OpeningHistory,
@@ -19,6 +21,9 @@ from .porosity import TableIVPorosity, TableVPorosity
 
 __all__ = [
     "Canopy",
+    "Drop",
+    "DropError",
+    "DropResult",
     "InputError",
     "OpeningHistory",
     "OpeningSolution",
@@ -33,4 +38,5 @@ __all__ = [
     "opening_force",
     "solve_opening",
     "velocity_ratio",
+    "write_outputs",
 ]

@@ -120,12 +120,74 @@ def _run_tables(args):
     return 0
 
 
+def _drop_parser(subparsers):
+    parser = subparsers.add_parser(
+        "drop", help="a JSBSim drop trajectory with the parachute opening modelled",
+        description="Run a drop: a JSBSim run script (default: the demo), or a level release built from "
+        "--model, --altitude and --velocity. Writes history.csv, summary.json and drop.png.",
+    )
+    parser.add_argument("script", nargs="?", help="JSBSim run script (default: scripts/demo.xml)")
+    parser.add_argument("--model", help="model under aircraft/, e.g. flat28-200lb (instead of a script)")
+    parser.add_argument("--altitude", help="release altitude (ft, or with a unit)")
+    parser.add_argument("--velocity", help="release airspeed (ft/s, or with a unit)")
+    parser.add_argument("--heading", type=float, default=0.0, help="release heading [deg] (default 0, north)")
+    parser.add_argument("--deploy-delay", type=float, default=1.0, help="deployment after release [s] (default 1)")
+    parser.add_argument("--solver", choices=SOLVERS, default="closed",
+                        help="opening model for the filling time at snatch (default closed)")
+    parser.add_argument("--output", help="folder for the outputs (default ./jsbchute-output/NAME)")
+    parser.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    parser.add_argument("--no-plot", action="store_true", help="do not write drop.png")
+    parser.set_defaults(run=_run_drop)
+
+
+def _run_drop(args):
+    from pathlib import Path
+
+    from .drop import Drop, DropError, jsbsim_root
+    from .drop_output import summary_json, write_outputs
+    from .prints import drop_summary
+
+    if args.model and args.script:
+        raise InputError("give either a run script or --model, not both")
+    if args.model:
+        missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
+                   if value is None]
+        if missing:
+            raise InputError(f"--model needs {' and '.join(missing)}")
+        name = f"{args.model}-{args.altitude}-{args.velocity}".replace(" ", "")
+        output = Path(args.output or Path("jsbchute-output") / name)
+        if not (jsbsim_root() / "aircraft" / args.model).is_dir():
+            known = sorted(p.name for p in (jsbsim_root() / "aircraft").iterdir() if p.is_dir())
+            raise InputError(f"model {args.model!r} does not exist; models: {', '.join(known)}")
+        drop = Drop.from_options(
+            args.model, to_default_unit(args.altitude, "length", "altitude"),
+            to_default_unit(args.velocity, "velocity", "velocity"), args.heading, args.deploy_delay,
+            directory=output / "jsbsim", solver=args.solver,
+        )
+    else:
+        script = args.script or "scripts/demo.xml"
+        output = Path(args.output or Path("jsbchute-output") / Path(script).stem)
+        drop = Drop(script, solver=args.solver)
+    try:
+        result = drop.run()
+    except DropError as error:
+        if error.result is not None:
+            paths = write_outputs(error.result, output, plot=not args.no_plot)
+            print(f"what was simulated is in {paths['history']}", file=sys.stderr)
+        raise
+    paths = write_outputs(result, output, plot=not args.no_plot)
+    print(summary_json(result) if args.json else drop_summary(result.summary))
+    print(f"wrote {', '.join(str(p) for p in paths.values())}", file=sys.stderr)
+    return 0
+
+
 def build_parser():
     """The ``jsbchute`` argument parser with all subcommands."""
     parser = _Parser(prog="jsbchute", description="Parachute opening dynamics for JSBSim trajectories.")
     subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _opening_parser(subparsers)
     _tables_parser(subparsers)
+    _drop_parser(subparsers)
     return parser
 
 

@@ -73,13 +73,15 @@ CANOPY_PROPERTIES = {
     "weight_lbs": "parachute/weight-lbs",
 }
 DEPLOY_COMMAND = "parachute/deploy-cmd"
+AIRCRAFT_DISTANCE = "parachute/aircraft-distance-ft"
 DRAG_AREA = "parachute/drag-area-ft2"
 MASS_FORCE = "external_reactions/parachute-mass/magnitude"
 NORMAL_FORCE = "external_reactions/parachute-normal"
 
 #: Columns of a drop's time history.
 HISTORY_COLUMNS = (
-    "time_s", "phase", "latitude_deg", "longitude_deg", "altitude_ft", "v_north_fps", "v_east_fps", "v_down_fps",
+    "time_s", "phase", "latitude_deg", "longitude_deg", "altitude_ft", "north_ft", "east_ft",
+    "v_north_fps", "v_east_fps", "v_down_fps",
     "airspeed_fps", "dynamic_pressure_psf", "sigma", "T", "drag_area_ft2", "parachute_force_lbs", "load_factor_g",
 )
 #: History rows are kept at every step from deployment to full inflation, and
@@ -135,7 +137,7 @@ class _Recorder:
 
 def _read_canopy(fdm, source):
     missing = [name for name in CANOPY_PROPERTIES.values() if not fdm.get_property_manager().hasNode(name)]
-    for name in (DEPLOY_COMMAND, DRAG_AREA, MASS_FORCE, NORMAL_FORCE + "/magnitude"):
+    for name in (DEPLOY_COMMAND, AIRCRAFT_DISTANCE, DRAG_AREA, MASS_FORCE, NORMAL_FORCE + "/magnitude"):
         if not fdm.get_property_manager().hasNode(name):
             missing.append(name)
     if missing:
@@ -261,7 +263,12 @@ class _Simulation:
         self.max_time_s = max_time_s
         self.step = 0
         # Free fall until a script event commands deployment.
+        release_north, release_east = fdm["velocities/v-north-fps"], fdm["velocities/v-east-fps"]
         while fdm[DEPLOY_COMMAND] < 0.5:
+            elapsed = fdm["simulation/sim-time-sec"] - self.release[3]
+            fdm[AIRCRAFT_DISTANCE] = math.sqrt((fdm["position/from-start-neu-n-ft"] - release_north * elapsed) ** 2
+                                               + (fdm["position/from-start-neu-e-ft"] - release_east * elapsed) ** 2
+                                               + fdm["position/from-start-neu-u-ft"] ** 2)
             if self._landed_or_stopped(coarse=True):
                 return self._finish("landed before snatch" if self.landed else self.stop_reason)
         self.phase = "deploying"
@@ -391,6 +398,7 @@ class _Simulation:
         self.recorder.add(
             time_s=time, phase=self.phase, latitude_deg=fdm["position/lat-geod-deg"],
             longitude_deg=fdm["position/long-gc-deg"], altitude_ft=fdm["position/h-sl-ft"],
+            north_ft=fdm["position/from-start-neu-n-ft"], east_ft=fdm["position/from-start-neu-e-ft"],
             v_north_fps=fdm["velocities/v-north-fps"], v_east_fps=fdm["velocities/v-east-fps"],
             v_down_fps=fdm["velocities/v-down-fps"], airspeed_fps=fdm["velocities/vt-fps"],
             dynamic_pressure_psf=fdm["aero/qbar-psf"],
@@ -434,7 +442,9 @@ class _Simulation:
             "landing_time_s": fdm["simulation/sim-time-sec"] if landed else None,
             "landing_latitude_deg": fdm["position/lat-geod-deg"] if landed else None,
             "landing_longitude_deg": fdm["position/long-gc-deg"] if landed else None,
-            "drift_ft": _ground_distance_ft(lat0, lon0, fdm["position/lat-geod-deg"], fdm["position/long-gc-deg"])
+            "landing_north_ft": fdm["position/from-start-neu-n-ft"] if landed else None,
+            "landing_east_ft": fdm["position/from-start-neu-e-ft"] if landed else None,
+            "drift_ft": math.hypot(fdm["position/from-start-neu-n-ft"], fdm["position/from-start-neu-e-ft"])
             if landed else None,
             "weight_lb": weight,
             "canopy": {key: self.canopy_values[key] for key in
@@ -451,15 +461,6 @@ def _advice(status):
         "script ended before ground contact": "raise the script's end time",
         "time limit reached before ground contact": "check the model's drag and the release altitude",
     }[status]
-
-
-def _ground_distance_ft(lat0, lon0, lat1, lon1):
-    """Great-circle distance [ft] on a sphere of the WGS84 mean radius."""
-    radius_ft = 6371008.8 / 0.3048
-    p0, p1 = math.radians(lat0), math.radians(lat1)
-    dlat, dlon = p1 - p0, math.radians(lon1 - lon0)
-    h = math.sin(dlat / 2) ** 2 + math.cos(p0) * math.cos(p1) * math.sin(dlon / 2) ** 2
-    return 2 * radius_ft * math.asin(math.sqrt(h))
 
 
 def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0):

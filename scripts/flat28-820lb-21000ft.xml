@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<!--
+  Field-test condition of Heinrich (1972), Table III: 820 lb suspended weight under the
+  28 ft solid flat canopy at 21000 ft, released at 380 ft/s and deployed 0.5 s later.
+-->
+<runscript name="flat28-820lb at 21000 ft">
+  <use aircraft="flat28-820lb" initialize="release-21000ft-380fps"/>
+  <run start="0.0" end="1800" dt="0.00833333">
+    <event name="Table IV porosity">
+      <condition>simulation/sim-time-sec ge 0.0</condition>
+      <set name="parachute/porosity" value="0.048"/>
+    </event>
+    <event name="deploy">
+      <description>Deployment 0.5 s after release.</description>
+      <condition>simulation/sim-time-sec ge 0.5</condition>
+      <set name="parachute/deploy-cmd" value="1"/>
+    </event>
+  </run>
+</runscript>
