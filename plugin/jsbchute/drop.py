@@ -87,6 +87,8 @@ HISTORY_COLUMNS = (
 #: History rows are kept at every step from deployment to full inflation, and
 #: every this many steps otherwise.
 COARSE_RECORD_EVERY = 12
+#: Steps of JSBSim per step of the run script during inflation.
+INFLATION_SUBSTEPS = 8
 
 
 def jsbsim_root():
@@ -171,8 +173,9 @@ class Drop:
 
     Examples
     --------
-    >>> result = Drop("scripts/flat28-200lb-13000ft.xml").run()   # doctest: +SKIP
-    >>> result.summary["peak_force_lbs"]                          # doctest: +SKIP
+    >>> result = Drop("scripts/flat28-200lb-13000ft.xml").run()
+    >>> result.status, round(result.summary["descent_rate_fps"])
+    ('ok', 19)
     """
 
     def __init__(self, script, solver="closed", root=None, planet=None):
@@ -216,7 +219,7 @@ class Drop:
             raise DropError(f"planet file {self.planet} could not be loaded")
         try:
             loaded = fdm.load_script(str(self.script))
-        except Exception as error:  # JSBSim raises its own error types for XML it cannot read
+        except Exception as error:  # noqa: BLE001 - JSBSim raises its own types for XML it cannot read
             raise DropError(f"run script {self.script} could not be loaded: {str(error).strip()}") from None
         if not loaded:
             raise DropError(f"run script {self.script} could not be loaded (does its model exist under "
@@ -243,20 +246,22 @@ class _Simulation:
         self.fdm = fdm
         self.solver = solver
         self.source = source
-        self.canopy_values = canopy_values
-        self.canopy = Canopy(canopy_values["diameter_ft"], canopy_values["cd"],
-                             canopy_values["max_diameter_ratio"], canopy_values["line_length_ft"])
         self.body_mass = fdm["inertia/mass-slugs"]
-        self.canopy_mass = canopy_values["weight_lbs"] / STANDARD_GRAVITY
-        self.payload_mass = self.body_mass - self.canopy_mass
+        self._set_canopy(canopy_values)
         self.recorder = _Recorder()
         self.release = (fdm["position/lat-geod-deg"], fdm["position/long-gc-deg"], fdm["position/h-sl-ft"],
                         fdm["simulation/sim-time-sec"])
         self.phase = "freefall"
         self.events = {}
         self.peak = (0.0, math.nan)
-        self.filling_time = None
+        self.schedule_T = 0.0
         self.landed = False
+
+    def _set_canopy(self, canopy_values):
+        self.canopy_values = canopy_values
+        self.canopy = Canopy(canopy_values["diameter_ft"], canopy_values["cd"],
+                             canopy_values["max_diameter_ratio"], canopy_values["line_length_ft"])
+        self.payload_mass = self.body_mass - canopy_values["weight_lbs"] / STANDARD_GRAVITY
 
     def run(self, max_time_s):
         fdm = self.fdm
@@ -268,7 +273,7 @@ class _Simulation:
             elapsed = fdm["simulation/sim-time-sec"] - self.release[3]
             fdm[AIRCRAFT_DISTANCE] = math.sqrt((fdm["position/from-start-neu-n-ft"] - release_north * elapsed) ** 2
                                                + (fdm["position/from-start-neu-e-ft"] - release_east * elapsed) ** 2
-                                               + fdm["position/from-start-neu-u-ft"] ** 2)
+                                               + (fdm["position/h-sl-ft"] - self.release[2]) ** 2)
             if self._landed_or_stopped(coarse=True):
                 return self._finish("landed before snatch" if self.landed else self.stop_reason)
         self.phase = "deploying"
@@ -279,15 +284,27 @@ class _Simulation:
             line_paid_out += fdm["velocities/vt-fps"] * dt
             if self._landed_or_stopped(coarse=False):
                 return self._finish("landed before snatch" if self.landed else self.stop_reason)
-        filling_time = self._snatch(fdm["simulation/sim-time-sec"])
+        try:
+            filling_time = self._snatch(fdm["simulation/sim-time-sec"])
+        except InputError as error:
+            self._record(0.0)
+            return self._finish(f"invalid canopy at snatch ({error})")
         if filling_time is None:
             self._record(0.0)
             return self._finish("does not fill")
-        self.filling_time = filling_time
-        while (T := (fdm["simulation/sim-time-sec"] - self.events["snatch_time_s"]) / filling_time) < 1.0:
+        # JSBSim holds the forces over a step and its integrators see the jump at snatch:
+        # the inflation runs at a finer step, with the schedule (area and air masses,
+        # explicit in time) taken at the middle of each step.
+        script_dt = fdm["simulation/dt"]
+        fdm.set_dt(script_dt / INFLATION_SUBSTEPS)
+        half_step = 0.5 * fdm["simulation/dt"]
+        while (T := (fdm["simulation/sim-time-sec"] + half_step - self.events["snatch_time_s"]) / filling_time) < 1.0:
             force = self._apply_inflation(T, filling_time)
+            self.schedule_T = T
             if self._landed_or_stopped(coarse=False, force=force):
                 return self._finish("ok" if self.landed else self.stop_reason)
+        fdm.set_dt(script_dt)
+        self.schedule_T = 1.0
         self._set_full_canopy()
         while not self._landed_or_stopped(coarse=True):
             pass
@@ -324,6 +341,8 @@ class _Simulation:
 
     def _snatch(self, time):
         fdm = self.fdm
+        # Script events may have changed the canopy since the model was loaded.
+        self._set_canopy(_read_canopy(fdm, self.source))
         air = self._air_velocity()
         speed = float(np.linalg.norm(air))
         sigma = fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"]
@@ -392,9 +411,6 @@ class _Simulation:
     def _record(self, force):
         fdm = self.fdm
         time = fdm["simulation/sim-time-sec"]
-        T = 0.0
-        if self.filling_time:
-            T = min(max((time - self.events["snatch_time_s"]) / self.filling_time, 0.0), 1.0)
         self.recorder.add(
             time_s=time, phase=self.phase, latitude_deg=fdm["position/lat-geod-deg"],
             longitude_deg=fdm["position/long-gc-deg"], altitude_ft=fdm["position/h-sl-ft"],
@@ -402,7 +418,7 @@ class _Simulation:
             v_north_fps=fdm["velocities/v-north-fps"], v_east_fps=fdm["velocities/v-east-fps"],
             v_down_fps=fdm["velocities/v-down-fps"], airspeed_fps=fdm["velocities/vt-fps"],
             dynamic_pressure_psf=fdm["aero/qbar-psf"],
-            sigma=fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"], T=T,
+            sigma=fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"], T=self.schedule_T,
             drag_area_ft2=fdm[DRAG_AREA], parachute_force_lbs=force,
             load_factor_g=force / (self.payload_mass * STANDARD_GRAVITY),
         )
@@ -413,7 +429,8 @@ class _Simulation:
         result = DropResult(summary, history)
         if status in ("ok", "does not fill"):
             return result
-        raise DropError(f"{self.source}: {status}; {_advice(status)}", result)
+        advice = _ADVICE.get(status, "check the parachute properties the script sets")
+        raise DropError(f"{self.source}: {status}; {advice}", result)
 
     def _summary(self, status, history):
         fdm = self.fdm
@@ -454,13 +471,12 @@ class _Simulation:
         return summary
 
 
-def _advice(status):
-    return {
-        "deployment never commanded": "add an <event> that sets parachute/deploy-cmd to 1",
-        "landed before snatch": "deploy earlier or release higher",
-        "script ended before ground contact": "raise the script's end time",
-        "time limit reached before ground contact": "check the model's drag and the release altitude",
-    }[status]
+_ADVICE = {
+    "deployment never commanded": "add an <event> that sets parachute/deploy-cmd to 1",
+    "landed before snatch": "deploy earlier or release higher",
+    "script ended before ground contact": "raise the script's end time",
+    "time limit reached before ground contact": "check the model's drag and the release altitude",
+}
 
 
 def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0):

@@ -194,8 +194,9 @@ def solve_numerical(weight_lb, velocity_fps, sigma, porosity, canopy, *, gravity
     area_exponent : float or array_like
         n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
     steps : int
-        Runge-Kutta steps from snatch to full inflation (60 give the peak force
-        to about 1e-4 and the filling time to 1e-6).
+        Runge-Kutta steps from snatch to full inflation (60 give the filling
+        time and the peak force to about 2e-4 of their converged values; the
+        clipped start of eqn 8 limits the order near T = 0).
     filling_time_s : float or array_like, optional
         Integrate with this t_f [s] instead of solving eqn 3 for it, for
         example to follow another model's filling time with these mass terms.

@@ -27,11 +27,16 @@ def test_numerical_lies_within_the_curve_fits_of_closed(weight, test_canopy):
     assert np.abs(force).max() < CURVE_FIT_FORCE_PERCENT, force.round(2)
 
 
+#: Discretisation error of the default 60 steps against 1,600 (measured: 8e-5 and 1.6e-4).
+DEFAULT_STEPS_TOLERANCE = 3e-4
+
+
 def test_converged_in_steps(test_canopy):
-    coarse = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical")
-    fine = solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, solver="numerical", steps=800)
-    assert coarse.filling_time_s == pytest.approx(float(fine.filling_time_s), rel=1e-5)
-    assert coarse.peak_force_lbs == pytest.approx(float(fine.peak_force_lbs), rel=1e-4)
+    W, v, h = np.array([200, 440, 820]), np.array([175, 300, 400]), np.array([6000, 13000, 21000])
+    coarse = solve_opening(W, v, test_canopy, 0.05, altitude_ft=h, solver="numerical")
+    fine = solve_opening(W, v, test_canopy, 0.05, altitude_ft=h, solver="numerical", steps=1600)
+    np.testing.assert_allclose(coarse.filling_time_s, fine.filling_time_s, rtol=DEFAULT_STEPS_TOLERANCE)
+    np.testing.assert_allclose(coarse.peak_force_lbs, fine.peak_force_lbs, rtol=DEFAULT_STEPS_TOLERANCE)
 
 
 def test_volume_reaches_max_volume_at_filling_time(test_canopy):

@@ -1,0 +1,156 @@
+"""Acceptance: the JSBSim-coupled opening against the opening model.
+
+* Gravity-free, horizontal deployment, canopy weight and payload drag
+  neglected: JSBSim's v(T) and F(T) against the numerical opening model with
+  the same mass terms (eqns 8 and 9) and the same t_f, and against the closed
+  form, which differs by what its curve fits cost.
+* With gravity: against the same point-mass equations integrated by the
+  numerical opening model along the snatch flight path.
+* Steady descent: sqrt(2 W / (rho (C_D S)_max)).
+"""
+
+import numpy as np
+import pytest
+
+from jsbchute import Canopy, Drop, DropError, solve_opening
+from jsbchute.atmosphere import SEA_LEVEL_DENSITY
+from jsbchute.drop import release_initialization
+
+#: JSBSim against the opening model with the same mass terms and t_f.
+SAME_EQUATIONS_TOLERANCE = 0.01
+#: Upper bound of what the closed form's curve fits cost on this case, at equal
+#: t_f (measured: 3.6 % in velocity, 6.4 % of the peak in the force history, while
+#: the peaks agree to 0.2 %; tests/unit/test_numerical.py has the table rows).
+CURVE_FIT_TOLERANCE = 0.08
+DESCENT_RATE_TOLERANCE = 0.01
+#: Eqn 8 is negative below T = 0.0008 and clipped to zero there, so its rate jumps
+#: on at that instant; a sample straddling the jump compares nothing.
+EQN_8_CLIPPED_BELOW_T = 0.001
+
+GRAVITY_FREE_PLANET = """<?xml version="1.0"?>
+<planet name="gravity-free Earth">
+  <semimajor_axis unit="FT">20925646.32546</semimajor_axis>
+  <semiminor_axis unit="FT">20925646.32546</semiminor_axis>
+  <rotation_rate unit="RAD/SEC">0.0</rotation_rate>
+  <GM unit="FT3/SEC2">1.0</GM>
+  <J2>0.0</J2>
+</planet>
+"""
+
+
+def _drop(tmp_path, planet=None, model="flat28-200lb", altitude=13000.0, velocity=250.0, dt=0.00833333):
+    init = tmp_path / "release.xml"
+    init.write_text(release_initialization(altitude, velocity))
+    script = tmp_path / "drop.xml"
+    script.write_text(f"""<?xml version="1.0"?>
+<runscript name="acceptance">
+  <use aircraft="{model}" initialize="{init}"/>
+  <run start="0.0" end="1800" dt="{dt}">
+    <event name="no payload drag">
+      <condition>simulation/sim-time-sec ge 0</condition>
+      <set name="aero/payload-cd" value="0"/>
+    </event>
+    <event name="deploy">
+      <condition>simulation/sim-time-sec ge 0</condition>
+      <set name="parachute/deploy-cmd" value="1"/>
+    </event>
+  </run>
+</runscript>
+""")
+    if planet is None:
+        return Drop(script).run()
+    path = tmp_path / "planet.xml"
+    path.write_text(planet)
+    # Without gravity the load never lands: the partial result holds the opening.
+    with pytest.raises(DropError, match="time limit reached") as error:
+        Drop(script, planet=path).run(max_time_s=5.0)
+    return error.value.result
+
+
+def _inflation(result):
+    inflating = (result.history["phase"] == "inflating") & (result.history["T"] > EQN_8_CLIPPED_BELOW_T)
+    return {key: result.history[key][inflating] for key in ("T", "airspeed_fps", "parachute_force_lbs")}
+
+
+def _model(result, **options):
+    s = result.summary
+    c = s["canopy"]
+    canopy = Canopy(c["diameter_ft"], c["cd"], c["max_diameter_ratio"], c["line_length_ft"])
+    return solve_opening(s["weight_lb"], s["snatch_velocity_fps"], canopy, c["porosity"], sigma=s["snatch_sigma"],
+                         **options)
+
+
+def _differences(jsbsim_inflation, solution):
+    history = solution.history(jsbsim_inflation["T"])
+    v_error = np.abs(jsbsim_inflation["airspeed_fps"] / history.velocity_fps - 1).max()
+    f_error = (np.abs(jsbsim_inflation["parachute_force_lbs"] - history.force_lbs).max()
+               / float(solution.peak_force_lbs))
+    return v_error, f_error
+
+
+@pytest.fixture(scope="module")
+def gravity_free(tmp_path_factory):
+    return _drop(tmp_path_factory.mktemp("zero-g"), planet=GRAVITY_FREE_PLANET)
+
+
+def test_gravity_free_deployment_is_horizontal(gravity_free):
+    assert abs(gravity_free.summary["snatch_flight_path_deg"]) < 1e-3
+
+
+def test_gravity_free_matches_the_same_mass_terms(gravity_free):
+    inflation = _inflation(gravity_free)
+    model = _model(gravity_free, solver="numerical", filling_time_s=gravity_free.summary["filling_time_s"])
+    v_error, f_error = _differences(inflation, model)
+    assert v_error < SAME_EQUATIONS_TOLERANCE, f"velocity differs by up to {100 * v_error:.2f} %"
+    assert f_error < SAME_EQUATIONS_TOLERANCE, f"force differs by up to {100 * f_error:.2f} % of the peak"
+    peak = gravity_free.summary["peak_force_lbs"] / float(model.peak_force_lbs) - 1
+    assert abs(peak) < SAME_EQUATIONS_TOLERANCE, f"peak force differs by {100 * peak:+.2f} %"
+
+
+def test_gravity_free_against_the_closed_form(gravity_free):
+    """JSBSim lies from the closed form by what the closed form's curve fits make.
+
+    The drop takes t_f from the closed form; with that t_f, the numerical model's
+    exact mass and drag terms differ from the fitted ones by ``fit``; JSBSim must
+    lie within that difference plus the tolerance of the same-equations check.
+    """
+    inflation = _inflation(gravity_free)
+    closed = _model(gravity_free)
+    exact_terms = _model(gravity_free, solver="numerical", filling_time_s=float(closed.filling_time_s))
+    closed_history = closed.history(inflation["T"])
+    fit = _differences({"T": inflation["T"], "airspeed_fps": closed_history.velocity_fps,
+                        "parachute_force_lbs": closed_history.force_lbs}, exact_terms)
+    measured = _differences(inflation, closed)
+    for name, jsbsim_error, fit_error in zip(("velocity", "force"), measured, fit):
+        assert jsbsim_error < fit_error + SAME_EQUATIONS_TOLERANCE, (
+            f"{name}: JSBSim differs from the closed form by {100 * jsbsim_error:.2f} %, "
+            f"its curve fits by {100 * fit_error:.2f} %")
+    assert max(fit) < CURVE_FIT_TOLERANCE, f"the curve fits cost {100 * max(fit):.2f} %"
+
+
+@pytest.mark.parametrize("model, altitude, velocity", [("flat28-200lb", 6000.0, 250.0),
+                                                      ("flat28-820lb", 13000.0, 320.0)])
+def test_with_gravity_matches_the_point_mass_equations(model, altitude, velocity, tmp_path):
+    result = _drop(tmp_path, model=model, altitude=altitude, velocity=velocity)
+    solution = _model(result, solver="numerical", gravity=True,
+                      flight_path_angle_deg=result.summary["snatch_flight_path_deg"],
+                      filling_time_s=result.summary["filling_time_s"])
+    v_error, f_error = _differences(_inflation(result), solution)
+    assert v_error < SAME_EQUATIONS_TOLERANCE, f"velocity differs by up to {100 * v_error:.2f} %"
+    assert f_error < SAME_EQUATIONS_TOLERANCE, f"force differs by up to {100 * f_error:.2f} % of the peak"
+
+
+@pytest.mark.parametrize("script", ["scripts/flat28-200lb-6000ft.xml", "scripts/flat28-820lb-21000ft.xml",
+                                    "scripts/g12-a22-static-line.xml"])
+def test_steady_descent_rate(script):
+    result = Drop(script).run()
+    fdm_weight = result.summary["weight_lb"] + result.summary["canopy"]["weight_lbs"]
+    c = result.summary["canopy"]
+    canopy_drag_area = c["cd"] * np.pi * c["diameter_ft"] ** 2 / 4
+    # The payload's own drag (C_D S of the model's aerodynamics) adds to the canopy's.
+    payload_drag_area = {"flat28": 0.8 * 3.14, "g12-a2": 1.05 * 16.0}[result.summary["script"].split("/")[-1][:6]]
+    history = result.history
+    last = np.flatnonzero(history["phase"] == "descending")[-1]
+    rho = SEA_LEVEL_DENSITY * history["sigma"][last]
+    expected = np.sqrt(2 * fdm_weight / (rho * (canopy_drag_area + payload_drag_area)))
+    assert history["v_down_fps"][last] == pytest.approx(expected, rel=DESCENT_RATE_TOLERANCE)

@@ -1,0 +1,179 @@
+"""Drops through JSBSim: every run script, the outputs, and what goes wrong."""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from jsbchute import Drop, DropError, write_outputs
+from jsbchute.cli import main
+from jsbchute.drop import HISTORY_COLUMNS, drop_script, jsbsim_root, release_initialization
+
+SCRIPTS = sorted((jsbsim_root() / "scripts").glob("*.xml"))
+
+
+def test_there_are_scripts_for_the_nine_test_conditions():
+    names = {p.stem for p in SCRIPTS}
+    for weight in (200, 440, 820):
+        for altitude in (6000, 13000, 21000):
+            assert f"flat28-{weight}lb-{altitude}ft" in names
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=[p.stem for p in SCRIPTS])
+def test_every_script_runs_to_ground_contact(script):
+    result = Drop(script).run()
+    s = result.summary
+    assert s["status"] == "ok"
+    assert s["landing_time_s"] > s["snatch_time_s"] + s["filling_time_s"] > s["deploy_time_s"]
+    assert result.history["altitude_ft"][-1] < s["snatch_altitude_ft"]
+    assert 0 < s["peak_force_lbs"] and 0 < s["descent_rate_fps"] < 60
+
+
+def _write_script(tmp_path, model, events, altitude=6000.0, velocity=250.0, end=1800):
+    init = tmp_path / "release.xml"
+    init.write_text(release_initialization(altitude, velocity))
+    body = "\n".join(
+        f"""    <event name="{name}"><condition>{condition}</condition>{sets}</event>"""
+        for name, condition, sets in events)
+    script = tmp_path / "drop.xml"
+    script.write_text(f"""<?xml version="1.0"?>
+<runscript name="test">
+  <use aircraft="{model}" initialize="{init}"/>
+  <run start="0.0" end="{end}" dt="0.00833333">
+{body}
+  </run>
+</runscript>
+""")
+    return script
+
+
+def test_static_line_deploys_at_its_length():
+    result = Drop("scripts/g12-a22-static-line.xml").run()
+    history = result.history
+    at_deploy = history["time_s"] >= result.summary["deploy_time_s"]
+    # Free fall lasts until the load is 15 ft from the aircraft: a fraction of a second.
+    assert 0.2 < result.summary["deploy_time_s"] < 1.5
+    assert history["phase"][at_deploy][0] == "deploying"
+
+
+def test_altitude_deployment():
+    result = Drop("scripts/flat28-200lb-altitude-deploy.xml").run()
+    deploy = result.history["time_s"] >= result.summary["deploy_time_s"]
+    assert result.history["altitude_ft"][deploy][0] == pytest.approx(1200, abs=5)
+
+
+def test_outputs_written(tmp_path):
+    result = Drop("scripts/flat28-440lb-6000ft.xml").run()
+    paths = write_outputs(result, tmp_path / "out")
+    header = paths["history"].read_text().splitlines()[0].split(",")
+    assert header == list(HISTORY_COLUMNS)
+    summary = json.loads(paths["summary"].read_text())
+    assert summary["peak_force_lbs"] == pytest.approx(result.summary["peak_force_lbs"])
+    assert paths["plot"].stat().st_size > 20000
+
+
+def test_missing_script():
+    with pytest.raises(DropError, match="run script nowhere.xml does not exist"):
+        Drop("nowhere.xml")
+
+
+def test_script_that_does_not_parse(tmp_path):
+    bad = tmp_path / "bad.xml"
+    bad.write_text("<runscript><use aircraft=")
+    with pytest.raises(DropError, match="could not be loaded"):
+        Drop(bad).run()
+
+
+def test_model_without_parachute(tmp_path):
+    root = tmp_path / "root"
+    (root / "aircraft" / "bare").mkdir(parents=True)
+    model = (jsbsim_root() / "aircraft" / "flat28-200lb" / "flat28-200lb.xml").read_text()
+    model = model.replace('<system file="parachute-flat28"/>', "")
+    model = model.replace('<external_reactions file="../../systems/parachute-reactions.xml"/>', "")
+    (root / "aircraft" / "bare" / "bare.xml").write_text(model)
+    (root / "scripts").mkdir()
+    script = root / "scripts" / "drop.xml"
+    init = root / "aircraft" / "bare" / "release.xml"
+    init.write_text(release_initialization(3000, 200))
+    script.write_text(drop_script("bare", init, 1.0))
+    with pytest.raises(DropError, match="lacks the parachute properties parachute/diameter-ft"):
+        Drop(script, root=root).run()
+
+
+def test_deployment_never_commanded_keeps_the_history(tmp_path):
+    script = _write_script(tmp_path, "flat28-200lb", [], altitude=3000.0, end=5)
+    with pytest.raises(DropError, match="deployment never commanded") as error:
+        Drop(script).run()
+    assert error.value.result.history["time_s"][-1] == pytest.approx(5.0, abs=0.1)
+
+
+def test_landed_before_snatch(tmp_path):
+    script = _write_script(tmp_path, "flat28-200lb",
+                           [("late", "simulation/sim-time-sec ge 100", '<set name="parachute/deploy-cmd" value="1"/>')],
+                           altitude=300.0)
+    with pytest.raises(DropError, match="landed before snatch; deploy earlier or release higher") as error:
+        Drop(script).run()
+    assert error.value.result.summary["status"] == "landed before snatch"
+
+
+def test_canopy_that_cannot_fill_is_a_result(tmp_path):
+    script = _write_script(tmp_path, "flat28-200lb", [
+        ("porous", "simulation/sim-time-sec ge 0", '<set name="parachute/porosity" value="0.4"/>'),
+        ("deploy", "simulation/sim-time-sec ge 0.5", '<set name="parachute/deploy-cmd" value="1"/>'),
+    ])
+    result = Drop(script).run()
+    assert result.status == "does not fill"
+    assert result.summary["snatch_velocity_fps"] > 200 and result.summary["filling_time_s"] is None
+    assert result.history["phase"][-1] == "deploying"
+
+
+def test_cli_default_demo(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["drop", "--no-plot"]) == 0
+    out, err = capsys.readouterr()
+    assert "peak force" in out and "jsbchute-output/demo/history.csv" in err
+    assert (tmp_path / "jsbchute-output" / "demo" / "summary.json").is_file()
+
+
+def test_cli_model_options_json(tmp_path, capsys):
+    status = main(["drop", "--model", "flat28-820lb", "--altitude", "13000", "--velocity", "320",
+                   "--heading", "90", "--deploy-delay", "0.5", "--output", str(tmp_path), "--json"])
+    summary = json.loads(capsys.readouterr().out)
+    assert status == 0
+    for key in ("snatch_time_s", "snatch_altitude_ft", "snatch_velocity_fps", "snatch_sigma", "filling_time_s",
+                "peak_force_lbs", "peak_load_factor_g", "peak_time_s", "descent_rate_fps", "landing_time_s",
+                "drift_ft", "weight_lb"):
+        assert isinstance(summary[key], float), key
+    assert set(summary["canopy"]) >= {"diameter_ft", "cd", "max_diameter_ratio", "porosity", "line_length_ft"}
+    assert summary["weight_lb"] == pytest.approx(820.0)
+    assert summary["landing_east_ft"] > 100, "released eastbound, the load is thrown east"
+    assert (Path(tmp_path) / "drop.png").is_file()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["drop", "scripts/none.xml"], "run script scripts/none.xml does not exist"),
+    (["drop", "--model", "nosuch", "--altitude", "1000", "--velocity", "200"], "model 'nosuch' does not exist"),
+    (["drop", "--model", "flat28-200lb", "--altitude", "1000"], "--model needs --velocity"),
+    (["drop", "--model", "flat28-200lb", "--altitude", "-10", "--velocity", "200"], "altitude_ft = -10"),
+])
+def test_cli_bad_input_exit_2(args, message, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(args) == 2
+    assert message in capsys.readouterr().err
+
+
+def test_cli_failed_drop_writes_what_was_simulated(tmp_path, capsys):
+    script = _write_script(tmp_path, "flat28-200lb", [], altitude=3000.0, end=3)
+    assert main(["drop", str(script), "--output", str(tmp_path / "out"), "--no-plot"]) == 2
+    err = capsys.readouterr().err
+    assert "deployment never commanded" in err and "what was simulated is in" in err
+    assert (tmp_path / "out" / "history.csv").is_file()
+
+
+def test_invalid_canopy_property_at_snatch(tmp_path):
+    script = _write_script(tmp_path, "flat28-200lb", [
+        ("bad", "simulation/sim-time-sec ge 0", '<set name="parachute/porosity" value="0.6"/>'),
+        ("deploy", "simulation/sim-time-sec ge 0.5", '<set name="parachute/deploy-cmd" value="1"/>'),
+    ])
+    with pytest.raises(DropError, match=r"invalid canopy at snatch \(porosity = 0.6 is outside"):
+        Drop(script).run()
