@@ -1,14 +1,20 @@
 <?xml version="1.0"?>
 <!--
-  The parachute's forces on a JSBSim model, applied at the riser attachment
-  (here the CG). jsbchute sets their magnitudes (and the direction of
-  parachute-normal) at every step of the inflation:
-  - parachute-drag, WIND frame, against the air-relative velocity:
-    1/2 rho v^2 (C_D S)(T), JSBSim's qbar times parachute/drag-area-ft2.
-  - parachute-mass, WIND frame: the included and apparent air mass terms of
-    eqn 1 along the path, (dm/dt) v + m_air (dv/dt).
-  - parachute-normal, LOCAL (north-east-down) frame: the air mass's share of
-    the acceleration normal to the path, -m_air a_n.
+  The parachute's forces on a JSBSim model, applied at the riser attachment (here the
+  CG). jsbchute writes the inflation schedule - parachute/drag-area-ft2,
+  parachute/air-mass-slugs and parachute/air-mass-rate-slugs_sec, the included and
+  apparent air mass of eqns 8 and 9 and its rate - and the direction of
+  parachute-normal; JSBSim evaluates the forces from its own state within each step:
+
+  - parachute-drag (WIND frame, against the air-relative velocity):
+    D = qbar (C_D S)(T).
+  - parachute-mass (WIND frame): (dm/dt) v + m_air a_t, the air mass terms of eqn 1
+    along the path, with the system's acceleration along the path
+    a_t = (M_b g sin(gamma) - D_b - D - (dm/dt) v) / (M_b + m_air),
+    M_b the model's mass, D_b its own aerodynamic drag, gamma the air-relative flight
+    path angle below the horizontal, sin(gamma) = (v_down - wind_down) / v.
+  - parachute-normal (LOCAL frame, direction written by jsbchute): the air mass's
+    share of the acceleration across the path, m_air M_b g cos(gamma) / (M_b + m_air).
 -->
 <external_reactions>
   <force name="parachute-drag" frame="WIND">
@@ -22,11 +28,81 @@
     <direction><x>-1</x><y>0</y><z>0</z></direction>
   </force>
   <force name="parachute-mass" frame="WIND">
+    <function>
+      <sum>
+        <product>
+          <property>parachute/air-mass-rate-slugs_sec</property>
+          <property>velocities/vt-fps</property>
+        </product>
+        <product>
+          <property>parachute/air-mass-slugs</property>
+          <quotient>
+            <difference>
+              <product>
+                <property>inertia/mass-slugs</property>
+                <property>accelerations/gravity-ft_sec2</property>
+                <quotient>
+                  <difference>
+                    <property>velocities/v-down-fps</property>
+                    <property>atmosphere/total-wind-down-fps</property>
+                  </difference>
+                  <property>velocities/vt-fps</property>
+                </quotient>
+              </product>
+              <sum>
+                <property>forces/fwx-aero-lbs</property>
+                <product>
+                  <property>aero/qbar-psf</property>
+                  <property>parachute/drag-area-ft2</property>
+                </product>
+                <product>
+                  <property>parachute/air-mass-rate-slugs_sec</property>
+                  <property>velocities/vt-fps</property>
+                </product>
+              </sum>
+            </difference>
+            <sum>
+              <property>inertia/mass-slugs</property>
+              <property>parachute/air-mass-slugs</property>
+            </sum>
+          </quotient>
+        </product>
+      </sum>
+    </function>
     <location unit="IN"><x>0</x><y>0</y><z>0</z></location>
     <direction><x>-1</x><y>0</y><z>0</z></direction>
   </force>
   <force name="parachute-normal" frame="LOCAL">
+    <function>
+      <quotient>
+        <product>
+          <property>parachute/air-mass-slugs</property>
+          <property>inertia/mass-slugs</property>
+          <property>accelerations/gravity-ft_sec2</property>
+          <pow>
+            <difference>
+              <value>1.0</value>
+              <pow>
+                <quotient>
+                  <difference>
+                    <property>velocities/v-down-fps</property>
+                    <property>atmosphere/total-wind-down-fps</property>
+                  </difference>
+                  <property>velocities/vt-fps</property>
+                </quotient>
+                <value>2.0</value>
+              </pow>
+            </difference>
+            <value>0.5</value>
+          </pow>
+        </product>
+        <sum>
+          <property>inertia/mass-slugs</property>
+          <property>parachute/air-mass-slugs</property>
+        </sum>
+      </quotient>
+    </function>
     <location unit="IN"><x>0</x><y>0</y><z>0</z></location>
-    <direction><x>0</x><y>0</y><z>1</z></direction>
+    <direction><x>0</x><y>0</y><z>-1</z></direction>
   </force>
 </external_reactions>

@@ -34,15 +34,22 @@ where a follows, from the instantaneous state, from the first equation. Split
 along and across the path (a = a_t e_v + a_n):
 
 * along the path (JSBSim WIND frame, against the air-relative velocity):
-  ``parachute-drag`` = D, computed by JSBSim itself from its qbar and
-  ``parachute/drag-area-ft2``, and ``parachute-mass`` =
-  (dm_air/dt) v + m_air a_t, with a_t = (M_b g.e_v - D_b - D - (dm_air/dt) v) / M;
+  ``parachute-drag`` = D and ``parachute-mass`` = (dm_air/dt) v + m_air a_t, with
+  a_t = (M_b g.e_v - D_b - D - (dm_air/dt) v) / (M_b + m_air);
 * across the path (LOCAL north-east-down frame): ``parachute-normal`` =
-  -m_air a_n, with a_n = M_b g_n / M, g_n the part of g normal to e_v
+  -m_air a_n, with a_n = M_b g_n / (M_b + m_air), g_n the part of g normal to e_v
   (the payload's aerodynamic side force is neglected here).
 
-The force on the payload, the riser tension, is F = |m_s (a - g) - F_b,payload|;
-with gravity off and no payload drag this is eqn 1's -m_s dv/dt. With m_air = 0
+JSBSim evaluates these forces itself, as functions in
+``systems/parachute-reactions.xml``, from its state within each step. JSBSim
+integrates first and then evaluates the forces at the new state, so jsbchute
+writes, before each step, the schedule of the coming state: the drag area
+(C_D S)_max T, the air mass m_i + m_a of eqns 8 and 9 and its rate at
+T = (t + dt - t_snatch) / t_f, and the direction of ``parachute-normal``.
+
+The force on the payload, the riser tension, is F = |m_s (a - g) - F_b|
+= |(m_s / M_b) E - (m_p / M_b) F_b|, from the forces JSBSim applied; with gravity
+off and no payload drag this is eqn 1's -m_s dv/dt. With m_air = 0
 the equations are those of a point mass with drag, and with g = 0 and a
 horizontal path they are eqn 1 itself. After t_f the air masses are taken as
 settled (their rate is zero and, as in the paper, the model of the opening
@@ -75,7 +82,8 @@ CANOPY_PROPERTIES = {
 DEPLOY_COMMAND = "parachute/deploy-cmd"
 AIRCRAFT_DISTANCE = "parachute/aircraft-distance-ft"
 DRAG_AREA = "parachute/drag-area-ft2"
-MASS_FORCE = "external_reactions/parachute-mass/magnitude"
+AIR_MASS = "parachute/air-mass-slugs"
+AIR_MASS_RATE = "parachute/air-mass-rate-slugs_sec"
 NORMAL_FORCE = "external_reactions/parachute-normal"
 
 #: Columns of a drop's time history.
@@ -86,9 +94,10 @@ HISTORY_COLUMNS = (
 )
 #: History rows are kept at every step from deployment to full inflation, and
 #: every this many steps otherwise.
-COARSE_RECORD_EVERY = 12
-#: Steps of JSBSim per step of the run script during inflation.
-INFLATION_SUBSTEPS = 8
+COARSE_RECORD_EVERY = 60
+#: JSBSim steps per run-script step from snatch until T = FINE_STEPS_UNTIL_T.
+INFLATION_SUBSTEPS = 16
+FINE_STEPS_UNTIL_T = 0.02
 
 
 def jsbsim_root():
@@ -139,7 +148,7 @@ class _Recorder:
 
 def _read_canopy(fdm, source):
     missing = [name for name in CANOPY_PROPERTIES.values() if not fdm.get_property_manager().hasNode(name)]
-    for name in (DEPLOY_COMMAND, AIRCRAFT_DISTANCE, DRAG_AREA, MASS_FORCE, NORMAL_FORCE + "/magnitude"):
+    for name in (DEPLOY_COMMAND, AIRCRAFT_DISTANCE, DRAG_AREA, AIR_MASS, AIR_MASS_RATE, NORMAL_FORCE + "/x"):
         if not fdm.get_property_manager().hasNode(name):
             missing.append(name)
     if missing:
@@ -261,6 +270,7 @@ class _Simulation:
         self.canopy_values = canopy_values
         self.canopy = Canopy(canopy_values["diameter_ft"], canopy_values["cd"],
                              canopy_values["max_diameter_ratio"], canopy_values["line_length_ft"])
+        self.drag_area_max = float(self.canopy.drag_area_ft2)
         self.payload_mass = self.body_mass - canopy_values["weight_lbs"] / STANDARD_GRAVITY
 
     def run(self, max_time_s):
@@ -281,7 +291,7 @@ class _Simulation:
         line_paid_out = 0.0
         dt = fdm["simulation/dt"]
         while line_paid_out < self.canopy_values["line_length_ft"]:
-            line_paid_out += fdm["velocities/vt-fps"] * dt
+            line_paid_out += math.sqrt(sum(component**2 for component in self._air_velocity())) * dt
             if self._landed_or_stopped(coarse=False):
                 return self._finish("landed before snatch" if self.landed else self.stop_reason)
         try:
@@ -292,32 +302,61 @@ class _Simulation:
         if filling_time is None:
             self._record(0.0)
             return self._finish("does not fill")
-        # JSBSim holds the forces over a step and its integrators see the jump at snatch:
-        # the inflation runs at a finer step, with the schedule (area and air masses,
-        # explicit in time) taken at the middle of each step.
+        return self._inflate(filling_time)
+
+    def _inflate(self, filling_time):
+        """Step from snatch to full inflation, writing the schedule for each coming state.
+
+        JSBSim integrates first and then evaluates the forces at the new state, so
+        what is written before a step acts at the state one step later: the schedule
+        is that of t + dt. Its second-order Adams-Bashforth integrator errs by dt/2
+        times any jump in the acceleration; the jumps come at snatch and as eqn 8's
+        rate switches on, so the start of the inflation runs at a finer step.
+        """
+        fdm = self.fdm
         script_dt = fdm["simulation/dt"]
         fdm.set_dt(script_dt / INFLATION_SUBSTEPS)
-        half_step = 0.5 * fdm["simulation/dt"]
-        while (T := (fdm["simulation/sim-time-sec"] + half_step - self.events["snatch_time_s"]) / filling_time) < 1.0:
-            force = self._apply_inflation(T, filling_time)
-            self.schedule_T = T
-            if self._landed_or_stopped(coarse=False, force=force):
+        snatch = self.events["snatch_time_s"]
+        while True:
+            time = fdm["simulation/sim-time-sec"]
+            if (time - snatch) / filling_time > FINE_STEPS_UNTIL_T:
+                fdm.set_dt(script_dt)
+            self.schedule_T = (time - snatch) / filling_time
+            T_next = (time + fdm["simulation/dt"] - snatch) / filling_time
+            if T_next >= 1.0:
+                break
+            self._write_schedule(T_next, filling_time)
+            if self._landed_or_stopped(coarse=False):
                 return self._finish("ok" if self.landed else self.stop_reason)
         fdm.set_dt(script_dt)
-        self.schedule_T = 1.0
         self._set_full_canopy()
-        while not self._landed_or_stopped(coarse=True):
-            pass
-        return self._finish("ok" if self.landed else self.stop_reason)
+        return self._descend()
 
-    def _landed_or_stopped(self, coarse, force=None):
+    def _descend(self):
+        """The long descent under the full canopy: JSBSim alone, recorded at intervals."""
+        fdm = self.fdm
+        weight_on_wheels = fdm.get_property_manager().get_node("contact/unit/WOW").get_double_value
+        run = fdm.run
+        while True:
+            self._record(self._riser_force())
+            if fdm["simulation/sim-time-sec"] > self.max_time_s:
+                return self._finish("time limit reached before ground contact")
+            for _ in range(COARSE_RECORD_EVERY):
+                if weight_on_wheels() >= 0.5:
+                    self.phase = "landed"
+                    self._record(self._riser_force())
+                    return self._finish("ok")
+                if not run():
+                    return self._finish("script ended before ground contact")
+
+    def _landed_or_stopped(self, coarse):
         """Record, check for ground contact, and advance one step; True when the drop is over."""
         fdm = self.fdm
         if not coarse or self.step % COARSE_RECORD_EVERY == 0:
-            self._record(self._riser_force_without_air_mass() if force is None else force)
+            self._record(self._riser_force())
         self.landed = fdm["contact/unit/WOW"] >= 0.5
         if self.landed:
-            self._record(self._riser_force_without_air_mass() if force is None else force)
+            self._record(self._riser_force())
             if self.phase == "descending":
                 self.phase = "landed"
             return True
@@ -332,19 +371,20 @@ class _Simulation:
         return False
 
     def _air_velocity(self):
+        """Air-relative velocity (north, east, down) [ft/s]."""
         fdm = self.fdm
-        return np.array([
+        return (
             fdm["velocities/v-north-fps"] - fdm["atmosphere/total-wind-north-fps"],
             fdm["velocities/v-east-fps"] - fdm["atmosphere/total-wind-east-fps"],
             fdm["velocities/v-down-fps"] - fdm["atmosphere/total-wind-down-fps"],
-        ])
+        )
 
     def _snatch(self, time):
         fdm = self.fdm
         # Script events may have changed the canopy since the model was loaded.
         self._set_canopy(_read_canopy(fdm, self.source))
         air = self._air_velocity()
-        speed = float(np.linalg.norm(air))
+        speed = math.sqrt(air[0] ** 2 + air[1] ** 2 + air[2] ** 2)
         sigma = fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"]
         gamma = math.degrees(math.asin(air[2] / speed))
         options = {"gravity": True, "flight_path_angle_deg": gamma,
@@ -360,48 +400,45 @@ class _Simulation:
         self.phase = "inflating"
         return float(opening.filling_time_s)
 
-    def _apply_inflation(self, T, filling_time):
-        """Set the parachute forces for dimensionless time T; returns the riser force [lb]."""
+    def _write_schedule(self, T, filling_time):
+        """Drag area, air mass and its rate at dimensionless time T, and the normal force's direction."""
         fdm = self.fdm
         rho = fdm["atmosphere/rho-slugs_ft3"]
         D_o = self.canopy_values["diameter_ft"]
-        air_mass = float(included_mass(rho, D_o, T) + apparent_mass(rho, D_o, T))
-        air_mass_rate = float(included_mass_slope(rho, D_o, T) + apparent_mass_slope(rho, D_o, T)) / filling_time
-        drag_area = float(self.canopy.drag_area_ft2) * T
-        fdm[DRAG_AREA] = drag_area
-        air = self._air_velocity()
-        speed = float(np.linalg.norm(air))
-        e_v = air / speed
-        drag = fdm["aero/qbar-psf"] * drag_area
-        body_drag = fdm["forces/fwx-aero-lbs"]
-        g = np.array([0.0, 0.0, fdm["accelerations/gravity-ft_sec2"]])
-        total_mass = self.body_mass + air_mass
-        g_along = float(g @ e_v)
-        a_along = (self.body_mass * g_along - body_drag - drag - air_mass_rate * speed) / total_mass
-        a_normal = self.body_mass * (g - g_along * e_v) / total_mass
-        fdm[MASS_FORCE] = air_mass_rate * speed + air_mass * a_along
-        normal = -air_mass * a_normal
-        magnitude = float(np.linalg.norm(normal))
-        fdm[NORMAL_FORCE + "/magnitude"] = magnitude
-        if magnitude > 0.0:
-            for axis, component in zip("xyz", normal / magnitude):
-                fdm[f"{NORMAL_FORCE}/{axis}"] = component
-        acceleration = a_along * e_v + a_normal
-        riser = self.payload_mass * (acceleration - g) + body_drag * e_v
-        return self._track_peak(float(np.linalg.norm(riser)))
+        fdm[DRAG_AREA] = self.drag_area_max * T
+        fdm[AIR_MASS] = float(included_mass(rho, D_o, T) + apparent_mass(rho, D_o, T))
+        fdm[AIR_MASS_RATE] = float(included_mass_slope(rho, D_o, T) + apparent_mass_slope(rho, D_o, T)) / filling_time
+        # parachute-normal acts against the part of gravity normal to the path.
+        north, east, down = self._air_velocity()
+        speed = math.sqrt(north**2 + east**2 + down**2)
+        sin_path = down / speed
+        normal = (-sin_path * north / speed, -sin_path * east / speed, 1.0 - sin_path * down / speed)
+        length = math.sqrt(sum(component**2 for component in normal))
+        if length > 1e-9:
+            for axis, component in zip("xyz", normal):
+                fdm[f"{NORMAL_FORCE}/{axis}"] = -component / length
 
     def _set_full_canopy(self):
         fdm = self.fdm
-        fdm[DRAG_AREA] = float(self.canopy.drag_area_ft2)
-        fdm[MASS_FORCE] = 0.0
-        fdm[NORMAL_FORCE + "/magnitude"] = 0.0
+        fdm[DRAG_AREA] = self.drag_area_max
+        fdm[AIR_MASS] = 0.0
+        fdm[AIR_MASS_RATE] = 0.0
+        self.schedule_T = 1.0
         self.phase = "descending"
         self.events["full_inflation_time_s"] = fdm["simulation/sim-time-sec"]
 
-    def _riser_force_without_air_mass(self):
-        """Riser force with the canopy drag alone: the payload's share m_s / M_b of it [lb]."""
-        drag = self.fdm["aero/qbar-psf"] * self.fdm[DRAG_AREA]
-        return self._track_peak(drag * self.payload_mass / self.body_mass)
+    def _riser_force(self):
+        """Force on the payload at the present state [lb], from the forces JSBSim applied.
+
+        The payload (m_s) carries the model's aerodynamic force F_b and the riser
+        force; the body (M_b = m_s + m_p) carries F_b and the parachute's forces E,
+        so the riser force is (m_s / M_b) E - (m_p / M_b) F_b.
+        """
+        fdm = self.fdm
+        share = self.payload_mass / self.body_mass
+        components = [share * fdm[f"forces/fb{axis}-external-lbs"] - (1.0 - share) * fdm[f"forces/fb{axis}-aero-lbs"]
+                      for axis in "xyz"]
+        return self._track_peak(math.sqrt(sum(component**2 for component in components)))
 
     def _track_peak(self, force):
         if force > self.peak[0]:
@@ -411,13 +448,15 @@ class _Simulation:
     def _record(self, force):
         fdm = self.fdm
         time = fdm["simulation/sim-time-sec"]
+        # From the present velocities: velocities/vt-fps is the state's before the last step.
+        airspeed = math.sqrt(sum(component**2 for component in self._air_velocity()))
         self.recorder.add(
             time_s=time, phase=self.phase, latitude_deg=fdm["position/lat-geod-deg"],
             longitude_deg=fdm["position/long-gc-deg"], altitude_ft=fdm["position/h-sl-ft"],
             north_ft=fdm["position/from-start-neu-n-ft"], east_ft=fdm["position/from-start-neu-e-ft"],
             v_north_fps=fdm["velocities/v-north-fps"], v_east_fps=fdm["velocities/v-east-fps"],
-            v_down_fps=fdm["velocities/v-down-fps"], airspeed_fps=fdm["velocities/vt-fps"],
-            dynamic_pressure_psf=fdm["aero/qbar-psf"],
+            v_down_fps=fdm["velocities/v-down-fps"], airspeed_fps=airspeed,
+            dynamic_pressure_psf=0.5 * fdm["atmosphere/rho-slugs_ft3"] * airspeed**2,
             sigma=fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"], T=self.schedule_T,
             drag_area_ft2=fdm[DRAG_AREA], parachute_force_lbs=force,
             load_factor_g=force / (self.payload_mass * STANDARD_GRAVITY),

@@ -11,12 +11,12 @@
 
 import numpy as np
 import pytest
-
 from jsbchute import Canopy, Drop, DropError, solve_opening
 from jsbchute.atmosphere import SEA_LEVEL_DENSITY
 from jsbchute.drop import release_initialization
 
-#: JSBSim against the opening model with the same mass terms and t_f.
+#: JSBSim against the opening model with the same mass terms and t_f (measured:
+#: velocity within 0.1 %, force within 0.11 % of the peak, peak within 0.03 %).
 SAME_EQUATIONS_TOLERANCE = 0.01
 #: Upper bound of what the closed form's curve fits cost on this case, at equal
 #: t_f (measured: 3.6 % in velocity, 6.4 % of the peak in the force history, while

@@ -4,7 +4,6 @@ import json
 from pathlib import Path
 
 import pytest
-
 from jsbchute import Drop, DropError, write_outputs
 from jsbchute.cli import main
 from jsbchute.drop import HISTORY_COLUMNS, drop_script, jsbsim_root, release_initialization
