@@ -176,3 +176,18 @@ def test_invalid_canopy_property_at_snatch(tmp_path):
     ])
     with pytest.raises(DropError, match=r"invalid canopy at snatch \(porosity = 0.6 is outside"):
         Drop(script).run()
+
+
+def test_wind_from_jsbsim_atmosphere_drifts_the_load(tmp_path):
+    """A 20 ft/s wind toward the east carries the canopy with it for the whole descent."""
+    calm = Drop(_write_script(tmp_path, "flat28-440lb", [
+        ("deploy", "simulation/sim-time-sec ge 0.5", '<set name="parachute/deploy-cmd" value="1"/>'),
+    ], altitude=3000.0)).run()
+    (tmp_path / "wind").mkdir()
+    windy = Drop(_write_script(tmp_path / "wind", "flat28-440lb", [
+        ("wind", "simulation/sim-time-sec ge 0", '<set name="atmosphere/wind-east-fps" value="20"/>'),
+        ("deploy", "simulation/sim-time-sec ge 0.5", '<set name="parachute/deploy-cmd" value="1"/>'),
+    ], altitude=3000.0)).run()
+    drift = windy.summary["landing_east_ft"] - calm.summary["landing_east_ft"]
+    # Under the canopy the load moves with the air: the drift is about wind x time aloft.
+    assert drift == pytest.approx(20.0 * windy.summary["landing_time_s"], rel=0.05)
