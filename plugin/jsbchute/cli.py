@@ -181,6 +181,111 @@ def _run_drop(args):
     return 0
 
 
+def _numbers(text, name):
+    try:
+        return [float(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise InputError(f"--{name} = {text!r}: give numbers separated by commas") from None
+
+
+def _velocities(text):
+    parts = text.split(":")
+    if len(parts) != 3:
+        raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10")
+    from .studies import velocity_range
+
+    return velocity_range(*_numbers(",".join(parts), "velocities"))
+
+
+def _study_parsers(subparsers):
+    validate = subparsers.add_parser(
+        "validate", help="the model at every one of the 76 field drops: errors, Figs 3-8, report",
+        description="Score the paper's calculated values and this project's solvers and porosity choices "
+        "against every measured drop of Tables I-III; write CSV, plots in the manner of Figs 3-8 and a report.")
+    validate.add_argument("--output", default="jsbchute-output/validate", help="output folder")
+    validate.set_defaults(run=_run_validate)
+
+    altitude = subparsers.add_parser(
+        "altitude-study", help="peak force and filling time against snatch velocity by altitude (Figs 9-11)",
+        description="Peak force and filling time against snatch velocity for each weight at several altitudes, "
+        "closed form (default) or through JSBSim drops (--trajectory).")
+    altitude.add_argument("--output", default="jsbchute-output/altitude-study", help="output folder")
+    altitude.add_argument("--weights", default="200,440,820", help="suspended weights [lb]: 200, 440, 820")
+    altitude.add_argument("--altitudes", default="0,6000,13000,21000,30000", help="altitudes [ft]")
+    altitude.add_argument("--velocities", help="START:STOP:STEP [ft/s] (default 150:500:10; 150:500:25 "
+                                               "with --trajectory)")
+    altitude.add_argument("--trajectory", action="store_true", help="run JSBSim drops instead of the closed form")
+    altitude.set_defaults(run=_run_altitude_study)
+
+    sensitivity = subparsers.add_parser(
+        "sensitivity", help="section 9: D_pmax, C_D and porosity variations",
+        description="Section 9 reproduced: D_pmax 0.70 to 0.68 D_o, C_D 0.7 to 0.8, Table IV against "
+        "Table V porosity, on the force and the filling time across snatch velocity.")
+    sensitivity.add_argument("--output", default="jsbchute-output/sensitivity", help="output folder")
+    sensitivity.add_argument("--velocities", default="200:450:10", help="START:STOP:STEP [ft/s]")
+    sensitivity.set_defaults(run=_run_sensitivity)
+
+    compare = subparsers.add_parser(
+        "compare", help="this theory against instant full drag and drag-area ramps, at the 76 drops",
+        description="Peak force and its time from this theory, full drag at snatch, a drag area ramped over "
+        "--ramp-time, and a ramp over the theory's t_f, against the measured drops.")
+    compare.add_argument("--output", default="jsbchute-output/compare", help="output folder")
+    compare.add_argument("--ramp-time", type=float, default=1.0, help="ramp time of method (c) [s] (default 1)")
+    compare.set_defaults(run=_run_compare)
+
+
+def _report_paths(paths):
+    flat = []
+    for value in paths.values():
+        flat += value if isinstance(value, list) else [value]
+    print("wrote " + ", ".join(str(p) for p in flat))
+
+
+def _run_validate(args):
+    from .reports import run_validate
+
+    paths = run_validate(args.output)
+    print(paths["report"].read_text().split("## Beyond the paper")[0].strip())
+    _report_paths(paths)
+    return 0
+
+
+def _run_altitude_study(args):
+    from .reports import run_altitude_study
+    from .studies import check_weights
+
+    weights = check_weights([int(w) if float(w).is_integer() else w for w in _numbers(args.weights, "weights")])
+    altitudes = _numbers(args.altitudes, "altitudes")
+    if not altitudes:
+        raise InputError("--altitudes is empty; give altitudes in ft separated by commas")
+    from .atmosphere import ALTITUDE_LIMIT
+
+    for altitude in altitudes:
+        ALTITUDE_LIMIT.check("altitude_ft", altitude)
+    velocities = _velocities(args.velocities or ("150:500:25" if args.trajectory else "150:500:10"))
+    paths = run_altitude_study(args.output, weights, altitudes, velocities, args.trajectory)
+    _report_paths(paths)
+    return 0
+
+
+def _run_sensitivity(args):
+    from .reports import run_sensitivity
+
+    paths = run_sensitivity(args.output, _velocities(args.velocities))
+    print("\n".join(line for line in paths["report"].read_text().splitlines() if line.startswith("* ")))
+    _report_paths(paths)
+    return 0
+
+
+def _run_compare(args):
+    from .reports import run_compare
+
+    paths = run_compare(args.output, args.ramp_time)
+    print("\n".join(line for line in paths["report"].read_text().splitlines() if line.startswith("| all")))
+    _report_paths(paths)
+    return 0
+
+
 def build_parser():
     """The ``jsbchute`` argument parser with all subcommands."""
     parser = _Parser(prog="jsbchute", description="Parachute opening dynamics for JSBSim trajectories.")
@@ -188,6 +293,7 @@ def build_parser():
     _opening_parser(subparsers)
     _tables_parser(subparsers)
     _drop_parser(subparsers)
+    _study_parsers(subparsers)
     return parser
 
 
@@ -199,3 +305,7 @@ def main(argv=None):
     except InputError as error:
         print(f"jsbchute {args.command}: error: {error}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"jsbchute {args.command}: interrupted; the rows finished so far are in the output CSV",
+              file=sys.stderr)
+        return 130

@@ -200,11 +200,12 @@ class Drop:
 
     @classmethod
     def from_options(cls, model, altitude_ft, velocity_fps, heading_deg=0.0, deploy_delay_s=1.0,
-                     directory=None, **kwargs):
+                     directory=None, properties=None, **kwargs):
         """A drop released level at ``altitude_ft`` and ``velocity_fps``, deployed ``deploy_delay_s`` later.
 
-        The run script is written to ``directory`` (a temporary one by default)
-        and run like any other.
+        ``properties`` (name -> value) are set by an event at release, for
+        example ``{"parachute/porosity": 0.054}``. The run script is written to
+        ``directory`` (a temporary one by default) and run like any other.
         """
         for name, value, low, high in (("altitude_ft", altitude_ft, 50.0, 100000.0),
                                        ("velocity_fps", velocity_fps, 1.0, 2000.0),
@@ -216,7 +217,7 @@ class Drop:
         init = directory / "release.xml"
         init.write_text(release_initialization(altitude_ft, velocity_fps, heading_deg))
         script = directory / "drop.xml"
-        script.write_text(drop_script(model, init, deploy_delay_s))
+        script.write_text(drop_script(model, init, deploy_delay_s, properties))
         return cls(script, **kwargs)
 
     def _load(self):
@@ -236,8 +237,8 @@ class Drop:
         fdm.run_ic()
         return fdm
 
-    def run(self, max_time_s=3600.0):
-        """Run the drop to ground contact; returns a :class:`DropResult`.
+    def run(self, max_time_s=3600.0, stop_after_inflation=False):
+        """Run the drop to ground contact (or to full inflation); returns a :class:`DropResult`.
 
         Raises :class:`DropError` (with the partial result attached) when the
         model lacks a parachute, the deployment never comes, or the payload
@@ -245,7 +246,7 @@ class Drop:
         """
         fdm = self._load()
         canopy_values = _read_canopy(fdm, self.script)
-        return _Simulation(fdm, canopy_values, self.solver, self.script).run(max_time_s)
+        return _Simulation(fdm, canopy_values, self.solver, self.script).run(max_time_s, stop_after_inflation)
 
 
 class _Simulation:
@@ -273,9 +274,10 @@ class _Simulation:
         self.drag_area_max = float(self.canopy.drag_area_ft2)
         self.payload_mass = self.body_mass - canopy_values["weight_lbs"] / STANDARD_GRAVITY
 
-    def run(self, max_time_s):
+    def run(self, max_time_s, stop_after_inflation=False):
         fdm = self.fdm
         self.max_time_s = max_time_s
+        self.stop_after_inflation = stop_after_inflation
         self.step = 0
         # Free fall until a script event commands deployment.
         release_north, release_east = fdm["velocities/v-north-fps"], fdm["velocities/v-east-fps"]
@@ -330,6 +332,9 @@ class _Simulation:
                 return self._finish("ok" if self.landed else self.stop_reason)
         fdm.set_dt(script_dt)
         self._set_full_canopy()
+        if self.stop_after_inflation:
+            self._record(self._riser_force())
+            return self._finish("inflated")
         return self._descend()
 
     def _descend(self):
@@ -466,7 +471,7 @@ class _Simulation:
         history = self.recorder.arrays()
         summary = self._summary(status, history)
         result = DropResult(summary, history)
-        if status in ("ok", "does not fill"):
+        if status in ("ok", "does not fill", "inflated"):
             return result
         advice = _ADVICE.get(status, "check the parachute properties the script sets")
         raise DropError(f"{self.source}: {status}; {advice}", result)
@@ -531,12 +536,17 @@ def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_
 """
 
 
-def drop_script(model, initialization, deploy_delay_s):
-    """A JSBSim run script: release at t = 0, deployment ``deploy_delay_s`` later."""
+def drop_script(model, initialization, deploy_delay_s, properties=None):
+    """A JSBSim run script: release at t = 0 (setting ``properties``), deployment ``deploy_delay_s`` later."""
+    settings = "".join(f'\n      <set name="{name}" value="{value:.10g}"/>' for name, value in (properties or {}).items())
+    at_release = f"""
+    <event name="release settings">
+      <condition>simulation/sim-time-sec ge 0</condition>{settings}
+    </event>""" if settings else ""
     return f"""<?xml version="1.0"?>
 <runscript name="jsbchute drop of {model}">
   <use aircraft="{model}" initialize="{Path(initialization).resolve()}"/>
-  <run start="0.0" end="3600" dt="0.00833333">
+  <run start="0.0" end="3600" dt="0.00833333">{at_release}
     <event name="deploy">
       <condition>simulation/sim-time-sec ge {deploy_delay_s:.6g}</condition>
       <set name="parachute/deploy-cmd" value="1"/>

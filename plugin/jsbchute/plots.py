@@ -8,11 +8,7 @@ def plot_drop(result):
 
     Returns a matplotlib Figure.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     h, s = result.history, result.summary
     t = h["time_s"]
     figure, axes = plt.subplots(2, 2, figsize=(11, 7.5), constrained_layout=True)
@@ -55,4 +51,128 @@ def plot_drop(result):
     track.set_aspect("equal", adjustable="datalim")
     track.legend(loc="best")
     track.grid(alpha=0.3)
+    return figure
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+#: Figure numbers of the paper for each weight: (forces, filling times).
+PAPER_FIGURES = {200: (3, 6), 440: (4, 7), 820: (5, 8)}
+
+
+def plot_validation(drops, weight, quantity, theory_curves, paper_points):
+    """Measured drops and least-squares curves for one weight, as Figs 3-8: one panel per altitude.
+
+    Parameters
+    ----------
+    drops : jsbchute.validation.Drops
+        The measured drops (all weights; this weight's are drawn).
+    weight : float
+        Suspended weight [lb].
+    quantity : {"force_lbs", "filling_time_s"}
+        What to draw.
+    theory_curves : dict
+        altitude -> (velocities, values) of this project's closed solver.
+    paper_points : dict
+        altitude -> (velocities, values) of the paper's calculated rows (may be empty).
+    """
+    from .validation import least_squares_curve
+
+    plt = _pyplot()
+    altitudes = sorted(theory_curves)
+    figure, axes = plt.subplots(1, len(altitudes), figsize=(4.2 * len(altitudes), 4), sharey=True,
+                                constrained_layout=True)
+    label = "opening force [lb]" if quantity == "force_lbs" else "filling time [s]"
+    number = PAPER_FIGURES[int(weight)][0 if quantity == "force_lbs" else 1]
+    figure.suptitle(f"Measured and calculated {label.split(' [')[0]}s, W_s = {weight:.0f} lb (as the paper's Fig. {number})")
+    for axis, altitude in zip(np.atleast_1d(axes), altitudes):
+        mask = (drops.weight_lb == weight) & (drops.altitude_ft == altitude)
+        v, measured = drops.velocity_fps[mask], getattr(drops, quantity)[mask]
+        axis.plot(v, measured, "o", color="black", label="measured")
+        if len(v) > 1:
+            grid = np.linspace(v.min(), v.max(), 100)
+            axis.plot(grid, np.polyval(least_squares_curve(v, measured), grid), "--", color="black",
+                      label="measured, least squares")
+        theory_v, theory = theory_curves[altitude]
+        axis.plot(theory_v, theory, "-", color="tab:red", label="this project (closed, Table IV)")
+        if altitude in paper_points:
+            axis.plot(*paper_points[altitude], "s", mfc="none", color="tab:blue", label="paper, calculated")
+        axis.set(title=f"{altitude:.0f} ft", xlabel="snatch velocity [ft/s]")
+        axis.grid(alpha=0.3)
+    np.atleast_1d(axes)[0].set_ylabel(label)
+    np.atleast_1d(axes)[0].legend(fontsize=8)
+    return figure
+
+
+def plot_altitude_study(points, measured_curves):
+    """Peak force and filling time against snatch velocity, one panel per weight (Figs 9-11).
+
+    ``points`` maps (weight, altitude) -> (velocities, forces, filling times);
+    ``measured_curves`` maps (weight, altitude) -> (velocities, forces) of the
+    measured least-squares curves.
+    """
+    plt = _pyplot()
+    weights = sorted({w for w, _ in points})
+    altitudes = sorted({h for _, h in points})
+    colours = plt.cm.viridis(np.linspace(0.0, 0.9, len(altitudes)))
+    figure, axes = plt.subplots(2, len(weights), figsize=(4.5 * len(weights), 7.5), constrained_layout=True,
+                                squeeze=False)
+    figure.suptitle("Opening force and filling time by altitude (as the paper's Figs 9-11)")
+    for column, weight in enumerate(weights):
+        force_axis, time_axis = axes[0, column], axes[1, column]
+        for colour, altitude in zip(colours, altitudes):
+            if (weight, altitude) not in points:
+                continue
+            v, force, filling_time = points[(weight, altitude)]
+            force_axis.plot(v, force, "-", color=colour, label=f"{altitude:.0f} ft, theory")
+            time_axis.plot(v, filling_time, "-", color=colour, label=f"{altitude:.0f} ft")
+            if (weight, altitude) in measured_curves:
+                force_axis.plot(*measured_curves[(weight, altitude)], "--", color=colour,
+                                label=f"{altitude:.0f} ft, measured (least squares)")
+        force_axis.set(title=f"W_s = {weight:.0f} lb", ylabel="peak opening force [lb]")
+        time_axis.set(xlabel="snatch velocity [ft/s]", ylabel="filling time t_f [s]")
+        for axis in (force_axis, time_axis):
+            axis.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7)
+    return figure
+
+
+def plot_variations(velocities, series, title):
+    """Force and filling time against velocity for named input variations.
+
+    ``series`` maps a label to (forces, filling times) on ``velocities``.
+    """
+    plt = _pyplot()
+    figure, (force_axis, time_axis) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    figure.suptitle(title)
+    for label, (force, filling_time) in series.items():
+        force_axis.plot(velocities, force, label=label)
+        time_axis.plot(velocities, filling_time, label=label)
+    force_axis.set(xlabel="snatch velocity [ft/s]", ylabel="peak opening force [lb]")
+    time_axis.set(xlabel="snatch velocity [ft/s]", ylabel="filling time t_f [s]")
+    for axis in (force_axis, time_axis):
+        axis.grid(alpha=0.3)
+    force_axis.legend(fontsize=8)
+    return figure
+
+
+def plot_method_comparison(measured, predictions):
+    """Predicted against measured peak force for each opening method."""
+    plt = _pyplot()
+    figure, axis = plt.subplots(figsize=(6, 6), constrained_layout=True)
+    for label, predicted in predictions.items():
+        axis.loglog(measured, predicted, "o", ms=4, label=label)
+    limits = [min(measured.min(), 1000.0), max(max(np.nanmax(p) for p in predictions.values()), measured.max())]
+    axis.loglog(limits, limits, "-", color="black", lw=0.8, label="predicted = measured")
+    axis.set(xlabel="measured peak force [lb]", ylabel="predicted peak force [lb]",
+             title="Opening methods against the 76 field drops")
+    axis.grid(alpha=0.3, which="both")
+    axis.legend(fontsize=8)
     return figure

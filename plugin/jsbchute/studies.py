@@ -1,0 +1,283 @@
+"""Studies over many openings: the altitude effect, sensitivity to the inputs, and
+the opening methods side by side. Rows are handed to a writer as they are
+finished, so that an interrupted sweep keeps them.
+"""
+
+import csv
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .atmosphere import density_ratio
+from .canopy import Canopy
+from .errors import InputError
+from .methods import instant_opening, ramped_opening
+from .opening import solve_opening
+from .paper import TEST_CANOPY, TEST_WEIGHTS_LB
+from .porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
+from .validation import Drops, error_statistics, least_squares_curve
+
+DEFAULT_ALTITUDES_FT = (0.0, 6000.0, 13000.0, 21000.0, 30000.0)
+#: Lowest release of a trajectory study: the load must open before the ground (sea level).
+MIN_TRAJECTORY_RELEASE_FT = 300.0
+
+
+class RowWriter:
+    """A CSV file written row by row and flushed, so that finished rows survive an interruption."""
+
+    def __init__(self, path, columns):
+        self.path = Path(path)
+        self.columns = list(columns)
+        try:
+            self.handle = open(self.path, "w", newline="")  # noqa: SIM115 - closed by close()
+        except OSError as error:
+            raise InputError(f"cannot write {self.path}: {error.strerror}") from None
+        self.writer = csv.DictWriter(self.handle, fieldnames=self.columns)
+        self.writer.writeheader()
+        self.rows = 0
+
+    def write(self, row):
+        self.writer.writerow({key: (f"{value:.6g}" if isinstance(value, float) else value)
+                              for key, value in row.items()})
+        self.handle.flush()
+        self.rows += 1
+
+    def close(self):
+        self.handle.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def prepare_output(directory):
+    """Create ``directory`` if needed and check that it can be written."""
+    directory = Path(directory)
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        probe = directory / ".jsbchute-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as error:
+        raise InputError(f"output folder {directory} cannot be written: {error.strerror}") from None
+    return directory
+
+
+def velocity_range(start, stop, step):
+    """Snatch velocities from ``start`` to ``stop`` inclusive; an empty range is an error."""
+    if not (start > 0 and step > 0 and stop >= start):
+        raise InputError(f"velocity range {start:g}:{stop:g}:{step:g} is empty; give START:STOP:STEP with "
+                         "0 < START <= STOP and STEP > 0 (ft/s)")
+    return np.arange(start, stop + 0.5 * step, step)
+
+
+def check_weights(weights):
+    """The weights, each one of the test vehicles'."""
+    unknown = [w for w in weights if w not in TEST_WEIGHTS_LB]
+    if unknown or not weights:
+        raise InputError(f"weight group(s) {', '.join(f'{w:g}' for w in unknown) or 'none'} unknown; "
+                         f"accepted: {', '.join(str(w) for w in TEST_WEIGHTS_LB)} lb")
+    return list(weights)
+
+
+def measured_force_curves(weights):
+    """The measured least-squares curves (cubic in v_s) of force at the test altitudes."""
+    drops = Drops.measured()
+    curves = {}
+    for weight in weights:
+        for altitude in TEST_ALTITUDES_FT:
+            mask = (drops.weight_lb == weight) & (drops.altitude_ft == altitude)
+            v = drops.velocity_fps[mask]
+            if v.size > 1:
+                grid = np.linspace(v.min(), v.max(), 60)
+                curves[(weight, altitude)] = (grid, np.polyval(least_squares_curve(v, drops.force_lbs[mask]), grid))
+    return curves
+
+
+ALTITUDE_COLUMNS = ("weight_lb", "altitude_ft", "sigma", "velocity_fps", "porosity", "peak_force_lbs",
+                    "filling_time_s", "peak_time_s", "status")
+
+
+def altitude_study(writer, weights, altitudes, velocities, progress=None):
+    """Closed-form peak force and filling time over velocity, per weight and altitude.
+
+    Returns {(weight, altitude): (velocities, forces, filling times)}.
+    """
+    canopy = Canopy(**TEST_CANOPY)
+    points = {}
+    for weight in weights:
+        for altitude in altitudes:
+            s = solve_opening(weight, velocities, canopy, TableIVPorosity(weight), altitude_ft=altitude)
+            for k, v in enumerate(velocities):
+                writer.write({"weight_lb": weight, "altitude_ft": altitude, "sigma": float(s.sigma[k]),
+                              "velocity_fps": float(v), "porosity": float(s.porosity[k]),
+                              "peak_force_lbs": float(s.peak_force_lbs[k]) if s.fills[k] else "",
+                              "filling_time_s": float(s.filling_time_s[k]) if s.fills[k] else "",
+                              "peak_time_s": float(s.peak_time_s[k]) if s.fills[k] else "",
+                              "status": "ok" if s.fills[k] else "does not fill"})
+            points[(weight, altitude)] = (np.asarray(velocities, float), s.peak_force_lbs, s.filling_time_s)
+            if progress:
+                progress.update(len(velocities))
+    return points
+
+
+TRAJECTORY_COLUMNS = ALTITUDE_COLUMNS + ("release_altitude_ft", "snatch_altitude_ft")
+
+
+def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=None):
+    """The altitude study through JSBSim drops of the flat28 models, stopped at full inflation.
+
+    Each drop is released level at the altitude (at least 300 ft above the sea-level
+    ground) and the velocity, deploys at release and opens with the closed form's
+    t_f and Table IV porosity; the points are plotted at the drop's own snatch velocity.
+    """
+    from .drop import Drop, DropError
+
+    points = {}
+    porosity_at = {w: TableIVPorosity(w) for w in weights}
+    with tempfile.TemporaryDirectory(prefix="jsbchute-study-") as scratch:
+        for weight in weights:
+            for altitude in altitudes:
+                release = max(altitude, MIN_TRAJECTORY_RELEASE_FT)
+                sigma = float(density_ratio(release))
+                porosity = float(porosity_at[weight](sigma, 0.0))
+                speeds, forces, times = [], [], []
+                for v in velocities:
+                    row = {"weight_lb": weight, "altitude_ft": altitude, "release_altitude_ft": release,
+                           "porosity": porosity}
+                    try:
+                        result = Drop.from_options(f"flat28-{weight}lb", release, float(v), deploy_delay_s=0.0,
+                                                   directory=Path(scratch) / "drop",
+                                                   properties={"parachute/porosity": porosity}
+                                                   ).run(stop_after_inflation=True)
+                        s = result.summary
+                        row.update(sigma=s["snatch_sigma"], velocity_fps=s["snatch_velocity_fps"],
+                                   snatch_altitude_ft=s["snatch_altitude_ft"],
+                                   peak_force_lbs=s["peak_force_lbs"] if s["filling_time_s"] else "",
+                                   filling_time_s=s["filling_time_s"] or "",
+                                   peak_time_s=s["peak_time_s"] - s["snatch_time_s"] if s["filling_time_s"] else "",
+                                   status="ok" if result.status == "inflated" else result.status)
+                        if s["filling_time_s"]:
+                            speeds.append(s["snatch_velocity_fps"])
+                            forces.append(s["peak_force_lbs"])
+                            times.append(s["filling_time_s"])
+                    except DropError as error:
+                        row.update(velocity_fps=float(v), status=str(error).split(": ", 1)[-1])
+                    writer.write(row)
+                    if progress:
+                        progress.update(1)
+                points[(weight, altitude)] = (np.array(speeds), np.array(forces), np.array(times))
+    return points
+
+
+SENSITIVITY_COLUMNS = ("case", "weight_lb", "altitude_ft", "velocity_fps", "max_diameter_ratio", "cd", "porosity",
+                       "peak_force_lbs", "filling_time_s")
+
+#: Section 9's variations: label -> (D_pmax / D_o, C_D, porosity table).
+SENSITIVITY_CASES = {
+    "base: D_pmax 0.70 D_o, C_D 0.75, Table IV": (0.70, 0.75, "table-iv"),
+    "D_pmax 0.68 D_o": (0.68, 0.75, "table-iv"),
+    "C_D 0.70": (0.70, 0.70, "table-iv"),
+    "C_D 0.80": (0.70, 0.80, "table-iv"),
+    "Table V porosity (820 lb)": (0.70, 0.75, "table-v"),
+}
+
+
+def sensitivity_study(writer, velocities, progress=None):
+    """Section 9 reproduced for each weight at each test altitude.
+
+    Returns {(case, weight, altitude): (forces, filling times)} on ``velocities``.
+    """
+    results = {}
+    for case, (ratio, cd, table) in SENSITIVITY_CASES.items():
+        canopy = Canopy(TEST_CANOPY["diameter_ft"], cd, ratio)
+        weights = (820,) if table == "table-v" else TEST_WEIGHTS_LB
+        for weight in weights:
+            porosity = TableVPorosity() if table == "table-v" else TableIVPorosity(weight)
+            for altitude in TEST_ALTITUDES_FT:
+                s = solve_opening(weight, velocities, canopy, porosity, altitude_ft=altitude)
+                for k, v in enumerate(velocities):
+                    writer.write({"case": case, "weight_lb": weight, "altitude_ft": altitude,
+                                  "velocity_fps": float(v), "max_diameter_ratio": ratio, "cd": cd,
+                                  "porosity": float(s.porosity[k]), "peak_force_lbs": float(s.peak_force_lbs[k]),
+                                  "filling_time_s": float(s.filling_time_s[k])})
+                results[(case, weight, altitude)] = (s.peak_force_lbs, s.filling_time_s)
+                if progress:
+                    progress.update(1)
+    return results
+
+
+def sensitivity_changes(results, velocities, at_velocity_fps=400.0):
+    """Percent change of force and filling time against the base case at one velocity."""
+    index = int(np.argmin(np.abs(np.asarray(velocities) - at_velocity_fps)))
+    base = next(iter(SENSITIVITY_CASES))
+    reference = "C_D 0.70"
+    rows = []
+    for (case, weight, altitude), (force, filling_time) in results.items():
+        against = reference if case == "C_D 0.80" else base
+        if case in (base, reference):
+            continue
+        base_force, base_time = results[(against, weight, altitude)]
+        rows.append({"case": case, "against": against, "weight_lb": weight, "altitude_ft": altitude,
+                     "velocity_fps": float(velocities[index]),
+                     "force_change_percent": float(100 * (force[index] / base_force[index] - 1)),
+                     "filling_time_change_percent": float(100 * (filling_time[index] / base_time[index] - 1))})
+    return rows
+
+
+COMPARE_COLUMNS = ("weight_lb", "altitude_ft", "velocity_fps", "measured_force_lbs", "method", "peak_force_lbs",
+                   "peak_time_s", "ramp_time_s")
+
+
+def compare_methods(writer, ramp_time_s):
+    """Peak force and its time from each opening method at every measured drop.
+
+    Returns (drops, {method: peak forces}) for the error statistics.
+    """
+    if not ramp_time_s > 0:
+        raise InputError(f"ramp_time_s = {ramp_time_s:g} s is outside the accepted range (0, inf) s")
+    drops = Drops.measured()
+    canopy = Canopy(**TEST_CANOPY)
+    drag_area = float(canopy.drag_area_ft2)
+    theory_force = np.empty(len(drops))
+    theory_time = np.empty(len(drops))
+    filling_time = np.empty(len(drops))
+    for weight in TEST_WEIGHTS_LB:
+        index = np.flatnonzero(drops.weight_lb == weight)
+        s = solve_opening(weight, drops.velocity_fps[index], canopy, TableIVPorosity(weight),
+                          altitude_ft=drops.altitude_ft[index])
+        theory_force[index], theory_time[index] = s.peak_force_lbs, s.peak_time_s
+        filling_time[index] = s.filling_time_s
+    sigma = density_ratio(drops.altitude_ft)
+    no_ramp = np.full(len(drops), np.nan)
+    # method -> (peak force, its time, ramp time)
+    methods = {
+        "theory (closed, Table IV)": (theory_force, theory_time, no_ramp),
+        "full drag at snatch": (*instant_opening(drops.weight_lb, drops.velocity_fps, sigma, drag_area), no_ramp),
+        f"drag area ramped over {ramp_time_s:g} s": (
+            *ramped_opening(drops.weight_lb, drops.velocity_fps, sigma, drag_area, ramp_time_s),
+            np.full(len(drops), ramp_time_s)),
+        "drag area ramped over the theory's t_f": (
+            *ramped_opening(drops.weight_lb, drops.velocity_fps, sigma, drag_area, filling_time), filling_time),
+    }
+    for method, (force, time, ramp) in methods.items():
+        for k in range(len(drops)):
+            writer.write({"weight_lb": float(drops.weight_lb[k]), "altitude_ft": float(drops.altitude_ft[k]),
+                          "velocity_fps": float(drops.velocity_fps[k]),
+                          "measured_force_lbs": float(drops.force_lbs[k]), "method": method,
+                          "peak_force_lbs": float(force[k]), "peak_time_s": float(time[k]),
+                          "ramp_time_s": "" if np.isnan(ramp[k]) else float(ramp[k])})
+    return drops, {method: values[0] for method, values in methods.items()}
+
+
+def method_statistics(drops, forces):
+    """Error statistics of each method's peak force, per weight and overall."""
+    rows = []
+    for label, mask in [(f"{w} lb", drops.weight_lb == w) for w in TEST_WEIGHTS_LB] + [("all", slice(None))]:
+        for method, force in forces.items():
+            rows.append({"group": label, "method": method,
+                         **error_statistics(np.asarray(force)[mask], drops.force_lbs[mask])})
+    return rows
