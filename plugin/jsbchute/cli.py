@@ -6,6 +6,7 @@ Bad input is reported on one line of stderr with exit status 2.
 import argparse
 import json
 import sys
+from pathlib import Path
 
 from .canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
 from .errors import InputError
@@ -141,8 +142,6 @@ def _drop_parser(subparsers):
 
 
 def _run_drop(args):
-    from pathlib import Path
-
     from .drop import Drop, DropError, jsbsim_root
     from .drop_output import summary_json, write_outputs
     from .prints import drop_summary
@@ -234,6 +233,72 @@ def _study_parsers(subparsers):
     compare.set_defaults(run=_run_compare)
 
 
+def _mission_parsers(subparsers):
+    carp = subparsers.add_parser(
+        "carp", help="computed air release point of a mission scenario",
+        description="Find where to release so that the nominal drop lands on the drop zone, by iterating "
+        "JSBSim-coupled drops.")
+    carp.add_argument("scenario", help="mission scenario (TOML)")
+    carp.add_argument("--json", action="store_true", help="print one JSON object")
+    carp.set_defaults(run=_run_carp)
+    montecarlo = subparsers.add_parser(
+        "montecarlo", help="Monte Carlo dispersion of a mission scenario on Dask",
+        description="Sampled JSBSim-coupled drops from the computed air release point: impact points, CEP, "
+        "dispersion ellipses, peak-force percentiles; on an embedded Dask cluster or --scheduler.")
+    montecarlo.add_argument("scenario", help="mission scenario (TOML)")
+    montecarlo.add_argument("--samples", type=int, required=True, help="number of drops")
+    montecarlo.add_argument("--seed", type=int, default=0, help="seed of the sampled inputs (default 0)")
+    montecarlo.add_argument("--scheduler", help="address of a Dask scheduler, e.g. tcp://host:8786")
+    montecarlo.add_argument("--workers", type=int, help="workers of the embedded cluster (default: every core)")
+    montecarlo.add_argument("--output", default="jsbchute-output/montecarlo", help="output folder")
+    montecarlo.add_argument("--resume", action="store_true", help="run only the samples missing from --output")
+    montecarlo.set_defaults(run=_run_montecarlo)
+
+
+def _run_carp(args):
+    from .mission import find_carp
+    from .scenario import load_scenario
+
+    carp = find_carp(load_scenario(args.scenario))
+    if args.json:
+        print(json.dumps(carp, indent=2))
+    else:
+        print(f"computed air release point: {carp['release_latitude_deg']:.6f}, {carp['release_longitude_deg']:.6f}"
+              f"\n  {carp['release_offset_along_track_ft']:+.0f} ft along and {carp['release_offset_cross_track_ft']:+.0f}"
+              f" ft across the track from the drop zone; miss {carp['miss_distance_ft']:.1f} ft after "
+              f"{carp['iterations']} drops ({carp['status']})"
+              f"\n  time of fall {carp['time_of_fall_s']:.1f} s, forward throw {carp['forward_throw_ft']:.0f} ft, "
+              f"drift {carp['drift_ft']:.0f} ft"
+              f"\n  snatch at {carp['snatch_altitude_ft']:.0f} ft, {carp['snatch_velocity_fps']:.0f} ft/s; "
+              f"filling time {carp['filling_time_s']:.2f} s; peak force {carp['peak_force_lbs']:.0f} lb "
+              f"({carp['peak_load_factor_g']:.1f} g)")
+    return 0 if carp["status"] == "ok" else 1
+
+
+def _run_montecarlo(args):
+    from .montecarlo import read_samples, run_montecarlo, summary_text, write_kml
+    from .plots import plot_dispersion
+    from .scenario import load_scenario
+
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers = {args.workers}: give at least 1")
+    scenario = load_scenario(args.scenario)
+    paths, carp, result = run_montecarlo(scenario, args.samples, args.seed, args.output, args.scheduler,
+                                         args.resume, args.workers)
+    rows = [r for r in read_samples(paths["samples"]) if int(r["sample"]) < args.samples]
+    directory = paths["samples"].parent
+    paths["summary"] = directory / "summary.json"
+    paths["summary"].write_text(json.dumps({"carp": carp, **result}, indent=2) + "\n")
+    if result["ok"] >= 3:
+        figure = plot_dispersion(rows, result, f"{Path(scenario.path).name}: {result['ok']} drops")
+        paths["plot"] = directory / "dispersion.png"
+        figure.savefig(paths["plot"], dpi=100)
+    paths["kml"] = write_kml(directory / "impacts.kml", scenario, carp, rows, result)
+    print(summary_text(carp, result))
+    _report_paths(paths)
+    return 0
+
+
 def _report_paths(paths):
     flat = []
     for value in paths.values():
@@ -294,6 +359,7 @@ def build_parser():
     _tables_parser(subparsers)
     _drop_parser(subparsers)
     _study_parsers(subparsers)
+    _mission_parsers(subparsers)
     return parser
 
 

@@ -95,6 +95,8 @@ HISTORY_COLUMNS = (
 #: History rows are kept at every step from deployment to full inflation, and
 #: every this many steps otherwise.
 COARSE_RECORD_EVERY = 60
+#: A wind profile is written to JSBSim every this many steps (0.1 s).
+WIND_UPDATE_EVERY = 12
 #: JSBSim steps per run-script step from snatch until T = FINE_STEPS_UNTIL_T.
 INFLATION_SUBSTEPS = 16
 FINE_STEPS_UNTIL_T = 0.02
@@ -179,6 +181,11 @@ class Drop:
     planet : Path, optional
         A JSBSim planet file to load instead of the Earth (for example one with
         a tiny GM, to check a gravity-free deployment).
+    wind : callable, optional
+        ``wind(altitude_ft) -> (north_fps, east_fps)``: a wind that changes
+        with altitude, written to JSBSim's ``atmosphere/wind-north-fps`` and
+        ``-east-fps`` as the load descends. Without it the wind is what the run
+        script sets.
 
     Examples
     --------
@@ -187,7 +194,7 @@ class Drop:
     ('ok', 19)
     """
 
-    def __init__(self, script, solver="closed", root=None, planet=None):
+    def __init__(self, script, solver="closed", root=None, planet=None, wind=None):
         self.root = Path(root) if root else jsbsim_root()
         path = Path(script)
         if not path.is_file() and (self.root / path).is_file():
@@ -197,17 +204,22 @@ class Drop:
         self.script = path.resolve()
         self.solver = solver
         self.planet = planet
+        self.wind = wind
 
     @classmethod
     def from_options(cls, model, altitude_ft, velocity_fps, heading_deg=0.0, deploy_delay_s=1.0,
-                     directory=None, properties=None, **kwargs):
-        """A drop released level at ``altitude_ft`` and ``velocity_fps``, deployed ``deploy_delay_s`` later.
+                     directory=None, properties=None, static_line_ft=None, latitude_deg=0.0, longitude_deg=0.0,
+                     ground_elevation_ft=0.0, **kwargs):
+        """A drop released level at ``altitude_ft`` and ``velocity_fps``.
 
-        ``properties`` (name -> value) are set by an event at release, for
-        example ``{"parachute/porosity": 0.054}``. The run script is written to
-        ``directory`` (a temporary one by default) and run like any other.
+        Deployment is ``deploy_delay_s`` after release, or, with
+        ``static_line_ft``, when the load is that far from the aircraft (plus
+        ``deploy_delay_s``). ``properties`` (name -> value) are set by an event
+        at release, for example ``{"parachute/porosity": 0.054}``. The run
+        script is written to ``directory`` (a temporary one by default) and run
+        like any other; ``kwargs`` go to :class:`Drop`.
         """
-        for name, value, low, high in (("altitude_ft", altitude_ft, 50.0, 100000.0),
+        for name, value, low, high in (("altitude_ft", altitude_ft, ground_elevation_ft + 50.0, 100000.0),
                                        ("velocity_fps", velocity_fps, 1.0, 2000.0),
                                        ("deploy_delay_s", deploy_delay_s, 0.0, 600.0)):
             if not low <= value <= high:
@@ -215,9 +227,10 @@ class Drop:
         directory = Path(directory or tempfile.mkdtemp(prefix="jsbchute-"))
         directory.mkdir(parents=True, exist_ok=True)
         init = directory / "release.xml"
-        init.write_text(release_initialization(altitude_ft, velocity_fps, heading_deg))
+        init.write_text(release_initialization(altitude_ft, velocity_fps, heading_deg, latitude_deg, longitude_deg,
+                                               ground_elevation_ft))
         script = directory / "drop.xml"
-        script.write_text(drop_script(model, init, deploy_delay_s, properties))
+        script.write_text(drop_script(model, init, deploy_delay_s, properties, static_line_ft))
         return cls(script, **kwargs)
 
     def _load(self):
@@ -246,14 +259,16 @@ class Drop:
         """
         fdm = self._load()
         canopy_values = _read_canopy(fdm, self.script)
-        return _Simulation(fdm, canopy_values, self.solver, self.script).run(max_time_s, stop_after_inflation)
+        simulation = _Simulation(fdm, canopy_values, self.solver, self.script, self.wind)
+        return simulation.run(max_time_s, stop_after_inflation)
 
 
 class _Simulation:
     """The step loop of one drop."""
 
-    def __init__(self, fdm, canopy_values, solver, source):
+    def __init__(self, fdm, canopy_values, solver, source, wind=None):
         self.fdm = fdm
+        self.wind = wind
         self.solver = solver
         self.source = source
         self.body_mass = fdm["inertia/mass-slugs"]
@@ -337,6 +352,12 @@ class _Simulation:
             return self._finish("inflated")
         return self._descend()
 
+    def _update_wind(self):
+        """Write the wind profile's wind at the present altitude to JSBSim's atmosphere."""
+        north, east = self.wind(self.fdm["position/h-sl-ft"])
+        self.fdm["atmosphere/wind-north-fps"] = north
+        self.fdm["atmosphere/wind-east-fps"] = east
+
     def _descend(self):
         """The long descent under the full canopy: JSBSim alone, recorded at intervals."""
         fdm = self.fdm
@@ -346,7 +367,9 @@ class _Simulation:
             self._record(self._riser_force())
             if fdm["simulation/sim-time-sec"] > self.max_time_s:
                 return self._finish("time limit reached before ground contact")
-            for _ in range(COARSE_RECORD_EVERY):
+            for step in range(COARSE_RECORD_EVERY):
+                if self.wind is not None and step % WIND_UPDATE_EVERY == 0:
+                    self._update_wind()
                 if weight_on_wheels() >= 0.5:
                     self.phase = "landed"
                     self._record(self._riser_force())
@@ -357,6 +380,8 @@ class _Simulation:
     def _landed_or_stopped(self, coarse):
         """Record, check for ground contact, and advance one step; True when the drop is over."""
         fdm = self.fdm
+        if self.wind is not None and self.step % WIND_UPDATE_EVERY == 0:
+            self._update_wind()
         if not coarse or self.step % COARSE_RECORD_EVERY == 0:
             self._record(self._riser_force())
         self.landed = fdm["contact/unit/WOW"] >= 0.5
@@ -523,34 +548,49 @@ _ADVICE = {
 }
 
 
-def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0):
-    """A JSBSim initialization file: level release at the given altitude, speed and heading."""
+def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0,
+                           ground_elevation_ft=0.0):
+    """A JSBSim initialization file: level release at the given altitude (above sea level), speed and heading."""
     return f"""<?xml version="1.0"?>
 <initialize name="release">
-  <ubody unit="FT/SEC">{velocity_fps:.6g}</ubody>
-  <latitude unit="DEG">{latitude_deg:.8g}</latitude>
-  <longitude unit="DEG">{longitude_deg:.8g}</longitude>
-  <psi unit="DEG">{heading_deg:.6g}</psi>
-  <altitude unit="FT">{altitude_ft:.6g}</altitude>
+  <ubody unit="FT/SEC">{velocity_fps:.10g}</ubody>
+  <latitude unit="DEG" type="geod">{latitude_deg:.12g}</latitude>
+  <longitude unit="DEG">{longitude_deg:.12g}</longitude>
+  <psi unit="DEG">{heading_deg:.10g}</psi>
+  <elevation unit="FT">{ground_elevation_ft:.10g}</elevation>
+  <altitudeMSL unit="FT">{altitude_ft:.10g}</altitudeMSL>
 </initialize>
 """
 
 
-def drop_script(model, initialization, deploy_delay_s, properties=None):
-    """A JSBSim run script: release at t = 0 (setting ``properties``), deployment ``deploy_delay_s`` later."""
+def drop_script(model, initialization, deploy_delay_s, properties=None, static_line_ft=None):
+    """A JSBSim run script: release at t = 0 (setting ``properties``), then deployment.
+
+    Deployment comes ``deploy_delay_s`` after release, or that long after the
+    static line of ``static_line_ft`` is stretched.
+    """
     settings = "".join(f'\n      <set name="{name}" value="{value:.10g}"/>' for name, value in (properties or {}).items())
     at_release = f"""
     <event name="release settings">
       <condition>simulation/sim-time-sec ge 0</condition>{settings}
     </event>""" if settings else ""
-    return f"""<?xml version="1.0"?>
-<runscript name="jsbchute drop of {model}">
-  <use aircraft="{model}" initialize="{Path(initialization).resolve()}"/>
-  <run start="0.0" end="3600" dt="0.00833333">{at_release}
+    if static_line_ft is None:
+        deploy = f"""
     <event name="deploy">
       <condition>simulation/sim-time-sec ge {deploy_delay_s:.6g}</condition>
       <set name="parachute/deploy-cmd" value="1"/>
-    </event>
+    </event>"""
+    else:
+        deploy = f"""
+    <event name="static line stretched">
+      <condition>{AIRCRAFT_DISTANCE} ge {static_line_ft:.6g}</condition>
+      <delay>{deploy_delay_s:.6g}</delay>
+      <set name="parachute/deploy-cmd" value="1"/>
+    </event>"""
+    return f"""<?xml version="1.0"?>
+<runscript name="jsbchute drop of {model}">
+  <use aircraft="{model}" initialize="{Path(initialization).resolve()}"/>
+  <run start="0.0" end="3600" dt="0.00833333">{at_release}{deploy}
   </run>
 </runscript>
 """

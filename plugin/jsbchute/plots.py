@@ -176,3 +176,37 @@ def plot_method_comparison(measured, predictions):
     axis.grid(alpha=0.3, which="both")
     axis.legend(fontsize=8)
     return figure
+
+
+def plot_dispersion(rows, result, title):
+    """Impact points with the 50 % and 95 % ellipses and the target, and histograms of force and t_f."""
+    from .mission import ellipse_points
+    from .montecarlo import impact_arrays
+
+    plt = _pyplot()
+    north, east, force, filling_time = impact_arrays(rows)
+    figure = plt.figure(figsize=(13, 5), constrained_layout=True)
+    grid = figure.add_gridspec(1, 3, width_ratios=[1.3, 1, 1])
+    impacts, forces, times = (figure.add_subplot(grid[0, i]) for i in range(3))
+    figure.suptitle(title)
+    impacts.plot(east, north, ".", color="tab:blue", ms=4, label=f"impacts ({len(north)})")
+    impacts.plot([0], [0], "+", color="red", ms=14, mew=2, label="target")
+    if "ellipses" in result:
+        impacts.plot([result["mean_point_of_impact_east_ft"]], [result["mean_point_of_impact_north_ft"]], "x",
+                     color="black", label="mean point of impact")
+        for (label, ellipse), style in zip(result["ellipses"].items(), ("-", "--")):
+            n, e = ellipse_points(ellipse, result["mean_point_of_impact_north_ft"],
+                                  result["mean_point_of_impact_east_ft"])
+            impacts.plot(e, n, style, color="black", lw=1, label=f"{label} ellipse")
+        circle = np.linspace(0, 2 * np.pi, 100)
+        cep = result["cep_about_target_ft"]
+        impacts.plot(cep * np.sin(circle), cep * np.cos(circle), ":", color="red", label=f"CEP {cep:.0f} ft")
+    impacts.set(xlabel="east of target [ft]", ylabel="north of target [ft]", title="Impact points")
+    impacts.set_aspect("equal", adjustable="datalim")
+    impacts.grid(alpha=0.3)
+    impacts.legend(fontsize=8)
+    forces.hist(force, bins=30, color="tab:red", alpha=0.8)
+    forces.set(xlabel="peak opening force [lb]", ylabel="samples", title="Peak force")
+    times.hist(filling_time, bins=30, color="tab:green", alpha=0.8)
+    times.set(xlabel="filling time t_f [s]", ylabel="samples", title="Filling time")
+    return figure

@@ -1,0 +1,244 @@
+"""Airdrop mission analysis: the computed air release point and Monte Carlo dispersion.
+
+Every drop here is a JSBSim-coupled drop (:class:`jsbchute.drop.Drop`) of the
+scenario's model, released level at the scenario's altitude, airspeed and
+heading over ground at the drop zone's elevation, in the scenario's wind.
+
+Samples are reproducible whatever runs them: sample i draws its inputs from
+``numpy.random.default_rng([seed, i])`` and sets JSBSim's turbulence seed from
+the same generator.
+"""
+
+import math
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .drop import Drop, DropError
+from .errors import InputError
+from .scenario import TURBULENCE, knots_to_fps
+
+#: WGS84 semi-major axis [ft] and first eccentricity squared.
+_WGS84_A_FT = 6378137.0 / 0.3048
+_WGS84_E2 = 6.69437999014e-3
+CARP_TOLERANCE_FT = 5.0
+CARP_MAX_ITERATIONS = 8
+
+SAMPLE_INPUTS = ("wind_speed_kt", "wind_direction_deg", "release_time_s", "deploy_delay_s", "cd", "porosity")
+SAMPLE_COLUMNS = (
+    "sample", "status", "impact_latitude_deg", "impact_longitude_deg", "impact_north_ft", "impact_east_ft",
+    "miss_distance_ft", "peak_force_lbs", "peak_load_factor_g", "filling_time_s", "time_of_fall_s",
+    "snatch_time_s", "snatch_altitude_ft", "snatch_velocity_fps", "snatch_sigma",
+    *(f"sampled_{name}" for name in SAMPLE_INPUTS), "turbulence_seed",
+)
+
+
+def _radii_ft(latitude_deg):
+    """Meridian and prime-vertical radii of curvature of WGS84 at a latitude [ft]."""
+    s2 = math.sin(math.radians(latitude_deg)) ** 2
+    meridian = _WGS84_A_FT * (1 - _WGS84_E2) / (1 - _WGS84_E2 * s2) ** 1.5
+    prime_vertical = _WGS84_A_FT / math.sqrt(1 - _WGS84_E2 * s2)
+    return meridian, prime_vertical
+
+
+def local_offset_ft(lat0, lon0, lat1, lon1):
+    """(north, east) [ft] of point 1 from point 0, on the local tangent plane at point 0."""
+    meridian, prime_vertical = _radii_ft(lat0)
+    return (math.radians(lat1 - lat0) * meridian,
+            math.radians(lon1 - lon0) * prime_vertical * math.cos(math.radians(lat0)))
+
+
+def offset_position(lat, lon, north_ft, east_ft):
+    """The point ``north_ft``, ``east_ft`` from (lat, lon) [deg]."""
+    meridian, prime_vertical = _radii_ft(lat)
+    return (lat + math.degrees(north_ft / meridian),
+            lon + math.degrees(east_ft / (prime_vertical * math.cos(math.radians(lat)))))
+
+
+def _track_axes(heading_deg):
+    """Unit vectors (north, east) along and across (to the right of) the track."""
+    h = math.radians(heading_deg)
+    return (math.cos(h), math.sin(h)), (-math.sin(h), math.cos(h))
+
+
+def _drop(scenario, latitude, longitude, directory, inputs=None, still_air=False, seed=None):
+    """One JSBSim drop of the scenario from (latitude, longitude); ``inputs`` are a sample's.
+
+    Turbulence is on when a ``seed`` is given (a sample); the nominal drops of
+    the CARP fly the mean wind.
+    """
+    inputs = inputs or {}
+    properties = {}
+    if "cd" in inputs:
+        properties["parachute/cd"] = inputs["cd"]
+    if "porosity" in inputs:
+        properties["parachute/porosity"] = inputs["porosity"]
+    severity, wind_at_20ft_kt = TURBULENCE[scenario.turbulence]
+    if severity and seed is not None and not still_air:
+        properties.update({"atmosphere/randomseed": seed, "atmosphere/turb-type": 3,
+                           "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps": knots_to_fps(wind_at_20ft_kt),
+                           "atmosphere/turbulence/milspec/severity": severity})
+    speed_change = inputs.get("wind_speed_kt", 0.0)
+    direction_change = inputs.get("wind_direction_deg", 0.0)
+    if still_air:
+        def wind(_):
+            return 0.0, 0.0
+    else:
+        speed_change_fps = knots_to_fps(speed_change) if speed_change else 0.0
+
+        def wind(altitude_ft):
+            return scenario.wind.at(altitude_ft, speed_change_fps, direction_change)
+    delay = (scenario.deploy_delay_s or 0.0) + inputs.get("deploy_delay_s", 0.0)
+    drop = Drop.from_options(
+        scenario.model, scenario.altitude_ft, scenario.true_airspeed_fps, scenario.heading_deg,
+        deploy_delay_s=max(delay, 0.0), directory=directory, properties=properties,
+        static_line_ft=scenario.static_line_ft, latitude_deg=latitude, longitude_deg=longitude,
+        ground_elevation_ft=scenario.dz_elevation_ft, wind=wind)
+    return drop.run()
+
+
+def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_ITERATIONS):
+    """The computed air release point: where the nominal drop lands on the drop zone.
+
+    Starting over the drop zone, each iteration moves the release point by the
+    miss of the last drop, until the miss is within ``tolerance_ft``.
+
+    Returns a dict with the release point, its offsets from the drop zone along
+    and across the track, the miss, the time of fall, the forward throw (the
+    still-air travel along the track) and the drift (what the wind adds), the
+    snatch conditions and the opening.
+    """
+    dz = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)
+    release = dz
+    with tempfile.TemporaryDirectory(prefix="jsbchute-carp-") as scratch:
+        history = []
+        for iteration in range(1, max_iterations + 1):
+            result = _drop(scenario, *release, Path(scratch) / "drop")
+            s = result.summary
+            miss_north, miss_east = local_offset_ft(*dz, s["landing_latitude_deg"], s["landing_longitude_deg"])
+            miss = math.hypot(miss_north, miss_east)
+            history.append(miss)
+            if miss <= tolerance_ft:
+                break
+            release = offset_position(*release, -miss_north, -miss_east)
+        still = _drop(scenario, *release, Path(scratch) / "still", still_air=True).summary
+    along, across = _track_axes(scenario.heading_deg)
+    offset_north, offset_east = local_offset_ft(*dz, *release)
+    throw_north, throw_east = still["landing_north_ft"], still["landing_east_ft"]
+    carp = {
+        "status": "ok" if miss <= tolerance_ft else f"did not converge within {tolerance_ft:g} ft "
+                                                     f"in {max_iterations} drops (last miss {miss:.1f} ft)",
+        "release_latitude_deg": release[0],
+        "release_longitude_deg": release[1],
+        "release_offset_along_track_ft": offset_north * along[0] + offset_east * along[1],
+        "release_offset_cross_track_ft": offset_north * across[0] + offset_east * across[1],
+        "miss_distance_ft": miss,
+        "iterations": iteration,
+        "miss_history_ft": history,
+        "time_of_fall_s": s["landing_time_s"],
+        "forward_throw_ft": throw_north * along[0] + throw_east * along[1],
+        "drift_ft": math.hypot(s["landing_north_ft"] - throw_north, s["landing_east_ft"] - throw_east),
+        "drop_zone_latitude_deg": dz[0],
+        "drop_zone_longitude_deg": dz[1],
+    }
+    for key in ("snatch_time_s", "snatch_altitude_ft", "snatch_velocity_fps", "snatch_sigma", "filling_time_s",
+                "peak_force_lbs", "peak_load_factor_g", "descent_rate_fps"):
+        carp[key] = s[key]
+    return carp
+
+
+def sample_inputs(scenario, seed, index):
+    """The sampled inputs of sample ``index`` and its turbulence seed."""
+    rng = np.random.default_rng([seed, index])
+    inputs = {name: scenario.uncertainties[name].sample(rng) for name in SAMPLE_INPUTS
+              if name in scenario.uncertainties}
+    return inputs, int(rng.integers(1, 2**31 - 1))
+
+
+def run_sample(scenario, carp, seed, index, directory):
+    """One Monte Carlo drop from the CARP with sampled inputs; a row of :data:`SAMPLE_COLUMNS`."""
+    inputs, turbulence_seed = sample_inputs(scenario, seed, index)
+    along, _ = _track_axes(scenario.heading_deg)
+    shift = scenario.true_airspeed_fps * inputs.get("release_time_s", 0.0)
+    release = offset_position(carp["release_latitude_deg"], carp["release_longitude_deg"],
+                              shift * along[0], shift * along[1])
+    row = dict.fromkeys(SAMPLE_COLUMNS, "")
+    row.update(sample=index, turbulence_seed=turbulence_seed,
+               **{f"sampled_{name}": value for name, value in inputs.items()})
+    try:
+        result = _drop(scenario, *release, directory, inputs, seed=turbulence_seed)
+    except DropError as error:
+        row["status"] = error.result.summary["status"] if error.result else str(error)
+        return row
+    except InputError as error:
+        row["status"] = str(error)
+        return row
+    except Exception as error:  # noqa: BLE001 - a diverging JSBSim run is recorded, not fatal
+        row["status"] = f"failed: {type(error).__name__}: {error}"
+        return row
+    s = result.summary
+    if result.status != "ok":
+        row["status"] = result.status
+        return row
+    north, east = local_offset_ft(scenario.dz_latitude_deg, scenario.dz_longitude_deg,
+                                  s["landing_latitude_deg"], s["landing_longitude_deg"])
+    row.update(status="ok", impact_latitude_deg=s["landing_latitude_deg"],
+               impact_longitude_deg=s["landing_longitude_deg"], impact_north_ft=north, impact_east_ft=east,
+               miss_distance_ft=math.hypot(north, east), peak_force_lbs=s["peak_force_lbs"],
+               peak_load_factor_g=s["peak_load_factor_g"], filling_time_s=s["filling_time_s"],
+               time_of_fall_s=s["landing_time_s"], snatch_time_s=s["snatch_time_s"],
+               snatch_altitude_ft=s["snatch_altitude_ft"], snatch_velocity_fps=s["snatch_velocity_fps"],
+               snatch_sigma=s["snatch_sigma"])
+    return row
+
+
+def run_samples(scenario, carp, seed, indices):
+    """Run a chunk of samples (the unit of work sent to a Dask worker)."""
+    with tempfile.TemporaryDirectory(prefix="jsbchute-mc-") as scratch:
+        return [run_sample(scenario, carp, seed, int(i), Path(scratch) / "drop") for i in indices]
+
+
+def dispersion(rows):
+    """Circular error probable, dispersion ellipses and percentiles of the finished samples."""
+    ok = [r for r in rows if r["status"] == "ok"]
+    failures = len(rows) - len(ok)
+    if len(ok) < 3:
+        return {"samples": len(rows), "ok": len(ok), "failed": failures}
+    north = np.array([float(r["impact_north_ft"]) for r in ok])
+    east = np.array([float(r["impact_east_ft"]) for r in ok])
+    force = np.array([float(r["peak_force_lbs"]) for r in ok])
+    filling = np.array([float(r["filling_time_s"]) for r in ok])
+    centre = (float(north.mean()), float(east.mean()))
+    covariance = np.cov(np.vstack([east, north]))
+    eigenvalues, eigenvectors = np.linalg.eigh(covariance)
+    major = eigenvectors[:, 1]
+    ellipses = {}
+    for probability in (0.50, 0.95):
+        scale = math.sqrt(-2.0 * math.log(1.0 - probability))
+        ellipses[f"{probability:.0%}"] = {
+            "semi_major_ft": float(scale * math.sqrt(max(eigenvalues[1], 0.0))),
+            "semi_minor_ft": float(scale * math.sqrt(max(eigenvalues[0], 0.0))),
+            "major_axis_bearing_deg": float(math.degrees(math.atan2(major[0], major[1])) % 180.0),
+        }
+    return {
+        "samples": len(rows), "ok": len(ok), "failed": failures,
+        "mean_point_of_impact_north_ft": centre[0], "mean_point_of_impact_east_ft": centre[1],
+        "cep_about_target_ft": float(np.median(np.hypot(north, east))),
+        "cep_about_mean_point_ft": float(np.median(np.hypot(north - centre[0], east - centre[1]))),
+        "ellipses": ellipses,
+        "peak_force_percentiles_lbs": {f"p{p}": float(np.percentile(force, p)) for p in (5, 50, 95, 99)},
+        "filling_time_percentiles_s": {f"p{p}": float(np.percentile(filling, p)) for p in (5, 50, 95, 99)},
+    }
+
+
+def ellipse_points(ellipse, centre_north_ft, centre_east_ft, points=72):
+    """(north, east) [ft] around a dispersion ellipse."""
+    bearing = math.radians(ellipse["major_axis_bearing_deg"])
+    angle = np.linspace(0.0, 2 * np.pi, points)
+    u = ellipse["semi_major_ft"] * np.cos(angle)
+    v = ellipse["semi_minor_ft"] * np.sin(angle)
+    # Major axis along the bearing (from north, clockwise); minor axis 90 degrees to it.
+    north = centre_north_ft + u * math.cos(bearing) - v * math.sin(bearing)
+    east = centre_east_ft + u * math.sin(bearing) + v * math.cos(bearing)
+    return north, east

@@ -1,0 +1,298 @@
+"""Airdrop mission scenarios (TOML): drop zone, aircraft, load, deployment, wind, uncertainties.
+
+Every key is checked before any drop runs; a bad scenario raises
+:class:`~jsbchute.errors.InputError` naming the key and what is accepted.
+
+Example
+-------
+.. code-block:: toml
+
+    [drop_zone]
+    latitude_deg = 35.0
+    longitude_deg = -79.0
+    elevation_ft = 300.0
+
+    [aircraft]
+    altitude_ft = 1800.0          # above sea level
+    true_airspeed_kt = 130.0      # or indicated_airspeed_kt
+    heading_deg = 90.0
+
+    [load]
+    model = "g12-a22"
+
+    [deployment]
+    static_line_ft = 15.0         # or delay_s = 1.0
+
+    [wind]                        # a constant wind: speed_kt and from_deg; or a profile:
+    profile = [ { altitude_ft = 300.0, speed_kt = 8.0, from_deg = 250.0 },
+                { altitude_ft = 1800.0, speed_kt = 14.0, from_deg = 270.0 } ]
+    turbulence = "light"          # none, light, moderate, severe (JSBSim's MIL-F-8785C model)
+
+    [uncertainties]               # each a named distribution with its parameters
+    wind_speed_kt = { distribution = "normal", mean = 0.0, sd = 2.0 }        # added to the wind
+    wind_direction_deg = { distribution = "normal", mean = 0.0, sd = 10.0 }  # added to from_deg
+    release_time_s = { distribution = "uniform", low = -0.5, high = 0.5 }   # early (-) or late (+)
+    deploy_delay_s = { distribution = "uniform", low = 0.0, high = 0.3 }    # added to the deployment
+    cd = { distribution = "normal", mean = 0.75, sd = 0.03 }                # replaces C_D
+    porosity = { distribution = "uniform", low = 0.045, high = 0.055 }      # replaces c
+"""
+
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import InputError
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+SECTIONS = {
+    "drop_zone": {"latitude_deg", "longitude_deg", "elevation_ft"},
+    "aircraft": {"altitude_ft", "true_airspeed_kt", "indicated_airspeed_kt", "heading_deg"},
+    "load": {"model"},
+    "deployment": {"static_line_ft", "delay_s"},
+    "wind": {"speed_kt", "from_deg", "profile", "turbulence"},
+    "uncertainties": {"wind_speed_kt", "wind_direction_deg", "release_time_s", "deploy_delay_s", "cd", "porosity"},
+}
+REQUIRED_SECTIONS = ("drop_zone", "aircraft", "load", "deployment")
+#: JSBSim MIL-F-8785C turbulence: probability-of-exceedance index and wind at 20 ft [kt].
+TURBULENCE = {"none": (0, 0.0), "light": (3, 15.0), "moderate": (4, 30.0), "severe": (6, 45.0)}
+#: Distributions and their parameters.
+DISTRIBUTIONS = {"normal": ("mean", "sd"), "uniform": ("low", "high"), "triangular": ("low", "mode", "high")}
+
+
+def knots_to_fps(value):
+    """A speed in knots, in ft/s (Pint)."""
+    from .units import registry
+
+    return float(registry().Quantity(value, "knot").to("ft/s").magnitude)
+
+
+@dataclass(frozen=True)
+class Distribution:
+    """A named distribution: normal(mean, sd), uniform(low, high) or triangular(low, mode, high)."""
+
+    kind: str
+    parameters: tuple
+
+    @classmethod
+    def parse(cls, key, table):
+        if not isinstance(table, dict) or "distribution" not in table:
+            raise InputError(f"uncertainties.{key}: give a table with 'distribution' "
+                             f"({', '.join(DISTRIBUTIONS)}) and its parameters")
+        kind = table["distribution"]
+        if kind not in DISTRIBUTIONS:
+            raise InputError(f"uncertainties.{key}.distribution = {kind!r} is unknown; accepted: "
+                             f"{', '.join(DISTRIBUTIONS)}")
+        names = DISTRIBUTIONS[kind]
+        extra = set(table) - {"distribution", *names}
+        missing = [n for n in names if n not in table]
+        if missing or extra:
+            raise InputError(f"uncertainties.{key}: a {kind} distribution takes {', '.join(names)}"
+                             + (f"; missing {', '.join(missing)}" if missing else "")
+                             + (f"; unknown {', '.join(sorted(extra))}" if extra else ""))
+        values = tuple(_number(f"uncertainties.{key}.{n}", table[n]) for n in names)
+        if kind == "normal" and not values[1] > 0:
+            raise InputError(f"uncertainties.{key}.sd = {values[1]:g} is impossible; it must be > 0")
+        if kind == "uniform" and not values[0] < values[1]:
+            raise InputError(f"uncertainties.{key}: low = {values[0]:g} must be below high = {values[1]:g}")
+        if kind == "triangular" and not (values[0] <= values[1] <= values[2] and values[0] < values[2]):
+            raise InputError(f"uncertainties.{key}: triangular needs low <= mode <= high with low < high")
+        return cls(kind, values)
+
+    def sample(self, rng):
+        if self.kind == "normal":
+            return float(rng.normal(*self.parameters))
+        if self.kind == "uniform":
+            return float(rng.uniform(*self.parameters))
+        return float(rng.triangular(*self.parameters))
+
+    def bounds(self):
+        """The range a sample can take (normal: +-6 sd)."""
+        if self.kind == "normal":
+            mean, sd = self.parameters
+            return mean - 6 * sd, mean + 6 * sd
+        return self.parameters[0], self.parameters[-1]
+
+
+@dataclass(frozen=True)
+class WindProfile:
+    """Wind against altitude: altitudes [ft above sea level, increasing] and the wind's
+    north and east components there [ft/s]."""
+
+    altitude_ft: tuple
+    north_fps: tuple
+    east_fps: tuple
+
+    @classmethod
+    def from_speed_and_direction(cls, altitude_ft, speed_fps, from_deg):
+        """From speeds [ft/s] and the directions the wind blows from [deg]."""
+        radians = np.radians(from_deg)
+        speed = np.asarray(speed_fps, dtype=float)
+        return cls(tuple(altitude_ft), tuple(-speed * np.cos(radians)), tuple(-speed * np.sin(radians)))
+
+    def at(self, altitude_ft, speed_change_fps=0.0, direction_change_deg=0.0):
+        """(north, east) wind [ft/s] at ``altitude_ft``, held constant beyond the table's ends.
+
+        The wind vector is interpolated (so that 350 and 10 degrees meet at 0),
+        then turned by ``direction_change_deg`` and lengthened by ``speed_change_fps``.
+        """
+        north = float(np.interp(altitude_ft, self.altitude_ft, self.north_fps))
+        east = float(np.interp(altitude_ft, self.altitude_ft, self.east_fps))
+        if not (speed_change_fps or direction_change_deg):
+            return north, east
+        heading = math.atan2(east, north) + math.radians(direction_change_deg)
+        speed = max(math.hypot(north, east) + speed_change_fps, 0.0)
+        return speed * math.cos(heading), speed * math.sin(heading)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A checked airdrop mission scenario (units: ft, ft/s, deg, s)."""
+
+    path: str
+    dz_latitude_deg: float
+    dz_longitude_deg: float
+    dz_elevation_ft: float
+    altitude_ft: float
+    true_airspeed_fps: float
+    heading_deg: float
+    model: str
+    static_line_ft: float | None
+    deploy_delay_s: float | None
+    wind: WindProfile
+    turbulence: str
+    uncertainties: dict = field(default_factory=dict)
+
+
+def _number(key, value):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(f"{key} = {value!r} must be a number")
+    return float(value)
+
+
+def _in_range(key, value, low, high, unit=""):
+    value = _number(key, value)
+    if not low <= value <= high:
+        raise InputError(f"{key} = {value:g} is outside the accepted range [{low:g}, {high:g}] {unit}".rstrip())
+    return value
+
+
+def _true_airspeed(aircraft, altitude_ft):
+    given = [k for k in ("true_airspeed_kt", "indicated_airspeed_kt") if k in aircraft]
+    if len(given) != 1:
+        raise InputError("aircraft: give exactly one of true_airspeed_kt and indicated_airspeed_kt")
+    speed = knots_to_fps(_in_range(f"aircraft.{given[0]}", aircraft[given[0]], 1.0, 600.0, "kt"))
+    if given[0] == "indicated_airspeed_kt":
+        from .atmosphere import density_ratio
+
+        # Indicated (equivalent, incompressible at drop speeds) to true: divide by sqrt(sigma).
+        speed /= math.sqrt(float(density_ratio(altitude_ft)))
+    return speed
+
+
+def _wind(table, dz_elevation_ft):
+    if "profile" in table:
+        if "speed_kt" in table or "from_deg" in table:
+            raise InputError("wind: give either profile or speed_kt and from_deg, not both")
+        profile = table["profile"]
+        if not isinstance(profile, list) or len(profile) < 2:
+            raise InputError("wind.profile: give a list of at least two {altitude_ft, speed_kt, from_deg} tables")
+        points = []
+        for i, point in enumerate(profile):
+            if not isinstance(point, dict) or set(point) != {"altitude_ft", "speed_kt", "from_deg"}:
+                raise InputError(f"wind.profile[{i}]: give exactly altitude_ft, speed_kt and from_deg")
+            points.append((_number(f"wind.profile[{i}].altitude_ft", point["altitude_ft"]),
+                           knots_to_fps(_in_range(f"wind.profile[{i}].speed_kt", point["speed_kt"], 0.0, 200.0, "kt")),
+                           _in_range(f"wind.profile[{i}].from_deg", point["from_deg"], 0.0, 360.0, "deg")))
+        altitudes = [p[0] for p in points]
+        if any(b <= a for a, b in zip(altitudes, altitudes[1:])):
+            raise InputError("wind.profile: altitude_ft must increase strictly from one point to the next "
+                             f"(got {', '.join(f'{a:g}' for a in altitudes)})")
+        return WindProfile.from_speed_and_direction(*zip(*points))
+    speed = knots_to_fps(_in_range("wind.speed_kt", table.get("speed_kt", 0.0), 0.0, 200.0, "kt"))
+    direction = _in_range("wind.from_deg", table.get("from_deg", 0.0), 0.0, 360.0, "deg")
+    return WindProfile.from_speed_and_direction((dz_elevation_ft,), (speed,), (direction,))
+
+
+def load_scenario(path):
+    """Read and check a scenario file; returns a :class:`Scenario`."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except OSError as error:
+        raise InputError(f"cannot read scenario {path}: {error.strerror}") from None
+    except tomllib.TOMLDecodeError as error:
+        raise InputError(f"scenario {path} is not valid TOML: {error}") from None
+    return parse_scenario(data, str(path))
+
+
+def parse_scenario(data, path="<scenario>"):
+    """Check a scenario given as a dict (as read from TOML)."""
+    unknown = sorted(set(data) - set(SECTIONS))
+    if unknown:
+        raise InputError(f"unknown section(s) {', '.join(unknown)}; accepted: {', '.join(SECTIONS)}")
+    for section in REQUIRED_SECTIONS:
+        if section not in data:
+            raise InputError(f"missing section [{section}] (keys: {', '.join(sorted(SECTIONS[section]))})")
+    for section, table in data.items():
+        if not isinstance(table, dict):
+            raise InputError(f"[{section}] must be a table")
+        extra = sorted(set(table) - SECTIONS[section])
+        if extra:
+            raise InputError(f"unknown key(s) {', '.join(f'{section}.{k}' for k in extra)}; accepted: "
+                             f"{', '.join(sorted(SECTIONS[section]))}")
+    dz, aircraft, load, deployment = (data[s] for s in REQUIRED_SECTIONS)
+    for section, keys in (("drop_zone", ("latitude_deg", "longitude_deg", "elevation_ft")),
+                          ("aircraft", ("altitude_ft", "heading_deg")), ("load", ("model",))):
+        for key in keys:
+            if key not in data[section]:
+                raise InputError(f"missing key {section}.{key}")
+    elevation = _in_range("drop_zone.elevation_ft", dz["elevation_ft"], -1000.0, 20000.0, "ft")
+    altitude = _in_range("aircraft.altitude_ft", aircraft["altitude_ft"], -1000.0, 60000.0, "ft")
+    if altitude <= elevation + 100.0:
+        raise InputError(f"aircraft.altitude_ft = {altitude:g} ft is not above the drop zone "
+                         f"(drop_zone.elevation_ft = {elevation:g} ft); it must be at least 100 ft higher")
+    given = [k for k in ("static_line_ft", "delay_s") if k in deployment]
+    if len(given) != 1:
+        raise InputError("deployment: give exactly one of static_line_ft and delay_s")
+    static_line = (_in_range("deployment.static_line_ft", deployment["static_line_ft"], 0.0, 500.0, "ft")
+                   if "static_line_ft" in deployment else None)
+    delay = _in_range("deployment.delay_s", deployment["delay_s"], 0.0, 600.0, "s") if "delay_s" in deployment else None
+    from .drop import jsbsim_root
+
+    model = load["model"]
+    models = sorted(p.name for p in (jsbsim_root() / "aircraft").iterdir() if p.is_dir())
+    if model not in models:
+        raise InputError(f"load.model = {model!r} is not a model under aircraft/; accepted: {', '.join(models)}")
+    wind_table = data.get("wind", {})
+    turbulence = wind_table.get("turbulence", "none")
+    if turbulence not in TURBULENCE:
+        raise InputError(f"wind.turbulence = {turbulence!r} is unknown; accepted: {', '.join(TURBULENCE)}")
+    uncertainties = {key: Distribution.parse(key, table) for key, table in data.get("uncertainties", {}).items()}
+    for key, (low, high) in (("cd", (0.05, 3.0)), ("porosity", (0.0, 1 / 2.2))):
+        if key in uncertainties:
+            lo, hi = uncertainties[key].bounds()
+            if lo < low or hi > high:
+                raise InputError(f"uncertainties.{key} reaches {lo:g} to {hi:g}, outside the accepted "
+                                 f"[{low:g}, {high:g}]; narrow it")
+    return Scenario(
+        path=path,
+        dz_latitude_deg=_in_range("drop_zone.latitude_deg", dz["latitude_deg"], -89.0, 89.0, "deg"),
+        dz_longitude_deg=_in_range("drop_zone.longitude_deg", dz["longitude_deg"], -180.0, 180.0, "deg"),
+        dz_elevation_ft=elevation,
+        altitude_ft=altitude,
+        true_airspeed_fps=_true_airspeed(aircraft, altitude),
+        heading_deg=_in_range("aircraft.heading_deg", aircraft["heading_deg"], 0.0, 360.0, "deg"),
+        model=model,
+        static_line_ft=static_line,
+        deploy_delay_s=delay,
+        wind=_wind(wind_table, elevation),
+        turbulence=turbulence,
+        uncertainties=uncertainties,
+    )
