@@ -21,7 +21,6 @@ import time
 from pathlib import Path
 
 from dask.distributed import LocalCluster
-
 from jsbchute.montecarlo import run_montecarlo
 from jsbchute.scenario import load_scenario
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from .drop import Drop, DropError
 from .errors import InputError
-from .scenario import TURBULENCE, knots_to_fps
+from .scenario import TURBULENCE
 
 #: WGS84 semi-major axis [ft] and first eccentricity squared.
 _WGS84_A_FT = 6378137.0 / 0.3048
@@ -77,7 +77,7 @@ def _drop(scenario, latitude, longitude, directory, inputs=None, still_air=False
     severity, wind_at_20ft_kt = TURBULENCE[scenario.turbulence]
     if severity and seed is not None and not still_air:
         properties.update({"atmosphere/randomseed": seed, "atmosphere/turb-type": 3,
-                           "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps": knots_to_fps(wind_at_20ft_kt),
+                           "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps": wind_at_20ft_kt * scenario.knot_fps,
                            "atmosphere/turbulence/milspec/severity": severity})
     speed_change = inputs.get("wind_speed_kt", 0.0)
     direction_change = inputs.get("wind_direction_deg", 0.0)
@@ -85,7 +85,7 @@ def _drop(scenario, latitude, longitude, directory, inputs=None, still_air=False
         def wind(_):
             return 0.0, 0.0
     else:
-        speed_change_fps = knots_to_fps(speed_change) if speed_change else 0.0
+        speed_change_fps = speed_change * scenario.knot_fps
 
         def wind(altitude_ft):
             return scenario.wind.at(altitude_ft, speed_change_fps, direction_change)

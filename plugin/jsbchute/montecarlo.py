@@ -166,16 +166,16 @@ def write_kml(path, scenario, carp, rows, result):
 
 def summary_text(carp, result):
     """A readable summary of a Monte Carlo run."""
-    lines = [f"computed air release point: {carp['release_latitude_deg']:.6f}, {carp['release_longitude_deg']:.6f} "
+    lines = [(f"computed air release point: {carp['release_latitude_deg']:.6f}, {carp['release_longitude_deg']:.6f} "
              f"({carp['release_offset_along_track_ft']:+.0f} ft along, {carp['release_offset_cross_track_ft']:+.0f} ft "
-             "across the track from the drop zone)",
+             "across the track from the drop zone)"),
              f"samples: {result['samples']}, ok {result['ok']}, failed {result['failed']}"]
     if "cep_about_target_ft" in result:
         lines += [
-            f"mean point of impact: {result['mean_point_of_impact_north_ft']:+.0f} ft north, "
-            f"{result['mean_point_of_impact_east_ft']:+.0f} ft east of the target",
-            f"CEP about the target {result['cep_about_target_ft']:.0f} ft, about the mean point "
-            f"{result['cep_about_mean_point_ft']:.0f} ft",
+            (f"mean point of impact: {result['mean_point_of_impact_north_ft']:+.0f} ft north, "
+            f"{result['mean_point_of_impact_east_ft']:+.0f} ft east of the target"),
+            (f"CEP about the target {result['cep_about_target_ft']:.0f} ft, about the mean point "
+            f"{result['cep_about_mean_point_ft']:.0f} ft"),
         ]
         for label, e in result["ellipses"].items():
             lines.append(f"{label} ellipse: {e['semi_major_ft']:.0f} x {e['semi_minor_ft']:.0f} ft (semi-axes), "

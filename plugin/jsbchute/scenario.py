@@ -37,6 +37,7 @@ Example
     porosity = { distribution = "uniform", low = 0.045, high = 0.055 }      # replaces c
 """
 
+import itertools
 import math
 import sys
 from dataclasses import dataclass, field
@@ -167,6 +168,8 @@ class Scenario:
     deploy_delay_s: float | None
     wind: WindProfile
     turbulence: str
+    #: One knot in ft/s, from Pint when the scenario was read, so that drops need no Pint.
+    knot_fps: float
     uncertainties: dict = field(default_factory=dict)
 
 
@@ -211,7 +214,7 @@ def _wind(table, dz_elevation_ft):
                            knots_to_fps(_in_range(f"wind.profile[{i}].speed_kt", point["speed_kt"], 0.0, 200.0, "kt")),
                            _in_range(f"wind.profile[{i}].from_deg", point["from_deg"], 0.0, 360.0, "deg")))
         altitudes = [p[0] for p in points]
-        if any(b <= a for a, b in zip(altitudes, altitudes[1:])):
+        if any(b <= a for a, b in itertools.pairwise(altitudes)):
             raise InputError("wind.profile: altitude_ft must increase strictly from one point to the next "
                              f"(got {', '.join(f'{a:g}' for a in altitudes)})")
         return WindProfile.from_speed_and_direction(*zip(*points))
@@ -295,4 +298,5 @@ def parse_scenario(data, path="<scenario>"):
         wind=_wind(wind_table, elevation),
         turbulence=turbulence,
         uncertainties=uncertainties,
+        knot_fps=knots_to_fps(1.0),
     )

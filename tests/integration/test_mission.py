@@ -6,7 +6,6 @@ import math
 from pathlib import Path
 
 import pytest
-
 from jsbchute import InputError
 from jsbchute.cli import main
 from jsbchute.mission import find_carp, local_offset_ft, offset_position
