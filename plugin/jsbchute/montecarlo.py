@@ -11,6 +11,7 @@ workers or on the order in which chunks finish.
 import csv
 import json
 import os
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
 import numpy as np
@@ -35,17 +36,22 @@ def _chunks(indices, size):
     return [indices[i:i + size] for i in range(0, len(indices), size)]
 
 
-def _client(scheduler, workers):
+@contextmanager
+def _dask_client(scheduler, workers):
+    """A client of the cluster at ``scheduler``, or of an embedded local cluster."""
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
         try:
-            return Client(scheduler, timeout="10s"), None
+            client = Client(scheduler, timeout="5s")
         except (OSError, TimeoutError) as error:
             raise InputError(f"cannot reach the Dask scheduler {scheduler}: {error}") from None
-    cluster = LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True,
-                           dashboard_address=None)
-    return Client(cluster), cluster
+        with client:
+            yield client
+        return
+    with LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        yield client
 
 
 def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False, workers=None, progress=True,
@@ -58,6 +64,12 @@ def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False
     if not isinstance(samples, int) or samples < 1:
         raise InputError(f"--samples = {samples!r}: give a whole number of samples, at least 1")
     directory = prepare_output(output)
+    # Reach the cluster first: an unreachable scheduler fails before any drop runs.
+    with nullcontext() if executor == "loop" else _dask_client(scheduler, workers) as client:
+        return _montecarlo(scenario, samples, seed, directory, resume, progress, client)
+
+
+def _montecarlo(scenario, samples, seed, directory, resume, progress, client):
     paths = {"samples": directory / "samples.csv", "run": directory / "run.json"}
     done = read_samples(paths["samples"])
     run_record = {"scenario": scenario.path, "seed": seed}
@@ -82,14 +94,15 @@ def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False
         writer = csv.DictWriter(handle, fieldnames=SAMPLE_COLUMNS)
         if new_file:
             writer.writeheader()
-        _run(scenario, carp, seed, missing, writer, handle, scheduler, workers, progress, executor)
+        _run(scenario, carp, seed, missing, writer, handle, progress, client)
     rows = [r for r in read_samples(paths["samples"]) if int(r["sample"]) < samples]
     rows.sort(key=lambda r: int(r["sample"]))
     result = dispersion(rows)
     return paths, carp, result
 
 
-def _run(scenario, carp, seed, missing, writer, handle, scheduler, workers, progress, executor):
+def _run(scenario, carp, seed, missing, writer, handle, progress, client):
+    """Run the missing samples in chunks, on ``client`` (or in this process without one)."""
     from tqdm import tqdm
 
     bar = tqdm(total=len(missing), desc="samples", unit="drop", disable=not progress)
@@ -107,22 +120,16 @@ def _run(scenario, carp, seed, missing, writer, handle, scheduler, workers, prog
 
     chunks = _chunks(missing, CHUNK_SAMPLES)
     try:
-        if executor == "loop":
+        if client is None:
             for chunk in chunks:
                 take(run_samples(scenario, carp, seed, chunk))
             return
         from dask.distributed import as_completed
 
-        client, cluster = _client(scheduler, workers)
-        try:
-            futures = client.map(run_samples, [scenario] * len(chunks), [carp] * len(chunks),
-                                 [seed] * len(chunks), chunks, pure=False)
-            for future in as_completed(futures):
-                take(future.result())
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+        futures = client.map(run_samples, [scenario] * len(chunks), [carp] * len(chunks),
+                             [seed] * len(chunks), chunks, pure=False)
+        for future in as_completed(futures):
+            take(future.result())
     finally:
         bar.close()
 

@@ -179,3 +179,9 @@ def test_unreadable_scenario(capsys, tmp_path):
     broken.write_text("[drop_zone\n")
     assert main(["carp", str(broken)]) == 2
     assert "is not valid TOML" in capsys.readouterr().err
+
+
+def test_unreachable_scheduler(capsys, tmp_path):
+    status = main(["montecarlo", str(G12), "--samples", "2", "--scheduler", "tcp://127.0.0.1:9",
+                   "--output", str(tmp_path)])
+    assert status == 2 and "cannot reach the Dask scheduler tcp://127.0.0.1:9" in capsys.readouterr().err
