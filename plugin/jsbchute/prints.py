@@ -109,7 +109,7 @@ def drop_summary(summary):
         f"  filling time  {_value(s['filling_time_s'], '.3f', 's')}",
         (f"  peak force    {_value(s['peak_force_lbs'], '.0f', 'lb')} = {_value(s['peak_load_factor_g'], '.1f', 'g')} "
         f"at t = {_value(s['peak_time_s'], '.3f', 's')}"),
-        f"  descent rate  {_value(s['descent_rate_fps'], '.1f', 'ft/s')}",
+        f"  descent rate  {_value(s['descent_rate_fps'], '.1f', 'ft/s')} at ground contact",
         (f"  landing       t = {_value(s['landing_time_s'], '.1f', 's')}, {_value(s['landing_north_ft'], '.0f', 'ft')} "
         f"north and {_value(s['landing_east_ft'], '.0f', 'ft')} east of release (drift {_value(s['drift_ft'], '.0f', 'ft')})"),
     ]
