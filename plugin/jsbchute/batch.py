@@ -6,6 +6,7 @@ import numpy as np
 
 from .atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT, density_ratio
 from .canopy import CD_LIMIT, DIAMETER_LIMIT, DIAMETER_RATIO_LIMIT, LINE_LENGTH_LIMIT, Canopy
+from .csvout import RowWriter
 from .errors import InputError
 from .opening import VELOCITY_LIMIT, WEIGHT_LIMIT, solve_opening
 from .porosity import POROSITY_LIMIT
@@ -112,14 +113,7 @@ def run_batch(cases_path, output_path, solver="closed"):
         raise InputError(f"cannot read cases file {cases_path}: {error.strerror}") from None
     check_columns(fieldnames)
     results = solve_cases(records, solver)
-    try:
-        with open(output_path, "w", newline="") as handle:
-            writer = csv.DictWriter(handle, fieldnames=fieldnames + list(RESULT_COLUMNS))
-            writer.writeheader()
-            for record, result in zip(records, results):
-                formatted = {key: "" if value is None else (f"{value:.6g}" if isinstance(value, float) else value)
-                             for key, value in result.items()}
-                writer.writerow({**record, **formatted})
-    except OSError as error:
-        raise InputError(f"cannot write output file {output_path}: {error.strerror}") from None
+    with RowWriter(output_path, fieldnames + list(RESULT_COLUMNS)) as writer:
+        for record, result in zip(records, results):
+            writer.write({**record, **result})
     return len(results), sum(result["status"] == "ok" for result in results)

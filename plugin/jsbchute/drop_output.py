@@ -2,19 +2,10 @@
 
 import csv
 import json
-import math
 from pathlib import Path
 
+from .csvout import json_ready
 from .errors import InputError
-
-
-def _clean(value):
-    """JSON-ready value: floats that are not finite become None."""
-    if isinstance(value, dict):
-        return {key: _clean(item) for key, item in value.items()}
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
 
 
 def write_outputs(result, directory, plot=True):
@@ -33,7 +24,7 @@ def write_outputs(result, directory, plot=True):
             writer.writerow(columns)
             for row in zip(*(result.history[c] for c in columns)):
                 writer.writerow([f"{v:.9g}" if isinstance(v, float) else v for v in row])
-        paths["summary"].write_text(json.dumps(_clean(result.summary), indent=2) + "\n")
+        paths["summary"].write_text(json.dumps(json_ready(result.summary), indent=2) + "\n")
         if plot and len(result.history["time_s"]):
             from .plots import plot_drop
 
@@ -46,4 +37,4 @@ def write_outputs(result, directory, plot=True):
 
 def summary_json(result):
     """The summary as one JSON object (no NaN)."""
-    return json.dumps(_clean(result.summary), indent=2)
+    return json.dumps(json_ready(result.summary), indent=2)

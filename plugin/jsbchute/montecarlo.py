@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .csvout import RowWriter
 from .errors import InputError
 from .mission import SAMPLE_COLUMNS, dispersion, find_carp, run_samples
 from .studies import prepare_output
@@ -89,19 +90,15 @@ def _montecarlo(scenario, samples, seed, directory, resume, progress, client):
     paths["run"].write_text(json.dumps({**run_record, "carp": carp}, indent=2) + "\n")
     finished = {int(row["sample"]) for row in done}
     missing = [i for i in range(samples) if i not in finished]
-    new_file = not paths["samples"].is_file() or not done
-    with open(paths["samples"], "w" if new_file else "a", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=SAMPLE_COLUMNS)
-        if new_file:
-            writer.writeheader()
-        _run(scenario, carp, seed, missing, writer, handle, progress, client)
+    with RowWriter(paths["samples"], SAMPLE_COLUMNS, digits=10, append=bool(done)) as writer:
+        _run(scenario, carp, seed, missing, writer, progress, client)
     rows = [r for r in read_samples(paths["samples"]) if int(r["sample"]) < samples]
     rows.sort(key=lambda r: int(r["sample"]))
     result = dispersion(rows)
     return paths, carp, result
 
 
-def _run(scenario, carp, seed, missing, writer, handle, progress, client):
+def _run(scenario, carp, seed, missing, writer, progress, client):
     """Run the missing samples in chunks, on ``client`` (or in this process without one)."""
     from tqdm import tqdm
 
@@ -111,10 +108,8 @@ def _run(scenario, carp, seed, missing, writer, handle, progress, client):
     def take(rows):
         nonlocal failures
         for row in rows:
-            writer.writerow({key: (f"{value:.10g}" if isinstance(value, float) else value)
-                             for key, value in row.items()})
+            writer.write(row)
             failures += row["status"] != "ok"
-        handle.flush()
         bar.update(len(rows))
         bar.set_postfix(failures=failures)
 

@@ -1,9 +1,8 @@
 """Text and JSON renderings of results; no physics here."""
 
-import math
-
 import numpy as np
 
+from .csvout import json_ready
 from .paper import TABLE_OF_WEIGHT
 
 #: Output keys of one opening, in order, with their labels and units.
@@ -19,14 +18,9 @@ OPENING_FIELDS = (
 )
 
 
-def _finite_or_none(value):
-    value = float(value)
-    return value if math.isfinite(value) else None
-
-
 def opening_record(solution, inputs):
     """One scalar opening as a JSON-ready dict (no NaN: missing values are None)."""
-    record = {key: _finite_or_none(getattr(solution, key)) for key, *_ in OPENING_FIELDS}
+    record = json_ready({key: float(getattr(solution, key)) for key, *_ in OPENING_FIELDS})
     record["fills"] = bool(solution.fills)
     record["status"] = "ok" if solution.fills else "does not fill"
     record["solver"] = solution.solver

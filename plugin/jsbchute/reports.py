@@ -3,6 +3,7 @@
 import numpy as np
 
 from .canopy import Canopy
+from .csvout import RowWriter
 from .opening import solve_opening
 from .paper import TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
 from .porosity import TEST_ALTITUDES_FT, TableIVPorosity
@@ -12,7 +13,6 @@ from .studies import (
     SENSITIVITY_CASES,
     SENSITIVITY_COLUMNS,
     TRAJECTORY_COLUMNS,
-    RowWriter,
     altitude_study,
     compare_methods,
     measured_force_curves,

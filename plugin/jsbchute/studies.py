@@ -3,7 +3,6 @@ the opening methods side by side. Rows are handed to a writer as they are
 finished, so that an interrupted sweep keeps them.
 """
 
-import csv
 import tempfile
 from pathlib import Path
 
@@ -21,36 +20,6 @@ from .validation import Drops, error_statistics, least_squares_curve
 DEFAULT_ALTITUDES_FT = (0.0, 6000.0, 13000.0, 21000.0, 30000.0)
 #: Lowest release of a trajectory study: the load must open before the ground (sea level).
 MIN_TRAJECTORY_RELEASE_FT = 300.0
-
-
-class RowWriter:
-    """A CSV file written row by row and flushed, so that finished rows survive an interruption."""
-
-    def __init__(self, path, columns):
-        self.path = Path(path)
-        self.columns = list(columns)
-        try:
-            self.handle = open(self.path, "w", newline="")  # noqa: SIM115 - closed by close()
-        except OSError as error:
-            raise InputError(f"cannot write {self.path}: {error.strerror}") from None
-        self.writer = csv.DictWriter(self.handle, fieldnames=self.columns)
-        self.writer.writeheader()
-        self.rows = 0
-
-    def write(self, row):
-        self.writer.writerow({key: (f"{value:.6g}" if isinstance(value, float) else value)
-                              for key, value in row.items()})
-        self.handle.flush()
-        self.rows += 1
-
-    def close(self):
-        self.handle.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
 
 
 def prepare_output(directory):
