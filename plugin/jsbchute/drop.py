@@ -333,11 +333,13 @@ class _Simulation:
         fdm = self.fdm
         script_dt = fdm["simulation/dt"]
         fdm.set_dt(script_dt / INFLATION_SUBSTEPS)
+        fine = True
         snatch = self.events["snatch_time_s"]
         while True:
             time = fdm["simulation/sim-time-sec"]
-            if (time - snatch) / filling_time > FINE_STEPS_UNTIL_T:
+            if fine and (time - snatch) / filling_time > FINE_STEPS_UNTIL_T:
                 fdm.set_dt(script_dt)
+                fine = False
             self.schedule_T = (time - snatch) / filling_time
             T_next = (time + fdm["simulation/dt"] - snatch) / filling_time
             if T_next >= 1.0:
