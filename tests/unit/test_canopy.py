@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-
 from jsbchute.canopy import (
     Canopy,
     apparent_mass,
