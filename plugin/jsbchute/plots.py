@@ -103,11 +103,16 @@ def plot_validation(drops, weight, quantity, theory_curves, paper_points):
         theory_v, theory = theory_curves[altitude]
         axis.plot(theory_v, theory, "-", color="tab:red", label="this project (closed, Table IV)")
         if altitude in paper_points:
-            axis.plot(*paper_points[altitude], "s", mfc="none", color="tab:blue", label="paper, calculated")
+            paper_v, paper_values = (np.asarray(x, float) for x in paper_points[altitude])
+            axis.plot(paper_v, paper_values, "s", mfc="none", color="tab:blue", label="paper, calculated")
+            if len(paper_v) > 1:
+                grid = np.linspace(paper_v.min(), paper_v.max(), 100)
+                axis.plot(grid, np.polyval(least_squares_curve(paper_v, paper_values), grid), ":",
+                          color="tab:blue", label="paper, calculated, least squares")
         axis.set(title=f"{altitude:.0f} ft", xlabel="snatch velocity [ft/s]")
         axis.grid(alpha=0.3)
     np.atleast_1d(axes)[0].set_ylabel(label)
-    np.atleast_1d(axes)[0].legend(fontsize=8)
+    np.atleast_1d(axes)[0].legend(fontsize=7, loc="best")
     return figure
 
 
