@@ -114,8 +114,8 @@ def _tables_parser(subparsers):
 
 
 def _run_tables(args):
-    from .paper import compare_calculated_tables
     from .prints import tables_report
+    from .validation import compare_calculated_tables
 
     print(tables_report(compare_calculated_tables(args.solver)))
     return 0

@@ -199,16 +199,19 @@ def run_samples(scenario, carp, seed, indices):
         return [run_sample(scenario, carp, seed, int(i), Path(scratch) / "drop") for i in indices]
 
 
+def impact_arrays(rows):
+    """North and east [ft] of the finished samples' impacts, and their forces and filling times."""
+    ok = [r for r in rows if r["status"] == "ok"]
+    return tuple(np.array([float(r[key]) for r in ok]) for key in
+                 ("impact_north_ft", "impact_east_ft", "peak_force_lbs", "filling_time_s"))
+
+
 def dispersion(rows):
     """Circular error probable, dispersion ellipses and percentiles of the finished samples."""
-    ok = [r for r in rows if r["status"] == "ok"]
-    failures = len(rows) - len(ok)
-    if len(ok) < 3:
-        return {"samples": len(rows), "ok": len(ok), "failed": failures}
-    north = np.array([float(r["impact_north_ft"]) for r in ok])
-    east = np.array([float(r["impact_east_ft"]) for r in ok])
-    force = np.array([float(r["peak_force_lbs"]) for r in ok])
-    filling = np.array([float(r["filling_time_s"]) for r in ok])
+    north, east, force, filling = impact_arrays(rows)
+    failures = len(rows) - len(north)
+    if len(north) < 3:
+        return {"samples": len(rows), "ok": len(north), "failed": failures}
     centre = (float(north.mean()), float(east.mean()))
     covariance = np.cov(np.vstack([east, north]))
     eigenvalues, eigenvectors = np.linalg.eigh(covariance)
@@ -222,7 +225,7 @@ def dispersion(rows):
             "major_axis_bearing_deg": float(math.degrees(math.atan2(major[0], major[1])) % 180.0),
         }
     return {
-        "samples": len(rows), "ok": len(ok), "failed": failures,
+        "samples": len(rows), "ok": len(north), "failed": failures,
         "mean_point_of_impact_north_ft": centre[0], "mean_point_of_impact_east_ft": centre[1],
         "cep_about_target_ft": float(np.median(np.hypot(north, east))),
         "cep_about_mean_point_ft": float(np.median(np.hypot(north - centre[0], east - centre[1]))),

@@ -14,8 +14,6 @@ import os
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
-import numpy as np
-
 from .csvout import RowWriter
 from .errors import InputError
 from .mission import SAMPLE_COLUMNS, dispersion, find_carp, run_samples
@@ -186,10 +184,3 @@ def summary_text(carp, result):
         lines.append(f"peak force: median {p['p50']:.0f} lb, 95th percentile {p['p95']:.0f} lb, "
                      f"99th {p['p99']:.0f} lb")
     return "\n".join(lines)
-
-
-def impact_arrays(rows):
-    """North and east [ft] of the finished samples' impacts, and their forces and filling times."""
-    ok = [r for r in rows if r["status"] == "ok"]
-    return tuple(np.array([float(r[key]) for r in ok]) for key in
-                 ("impact_north_ft", "impact_east_ft", "peak_force_lbs", "filling_time_s"))

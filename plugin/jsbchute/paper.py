@@ -17,12 +17,6 @@ import csv
 from dataclasses import dataclass
 from importlib import resources
 
-import numpy as np
-
-from .canopy import Canopy
-from .opening import solve_opening
-from .porosity import TableIVPorosity
-
 #: The field tests' canopy as the paper's Tables I and II were computed:
 #: 28 ft, C_D = 0.75 on S_o, D_pmax = 0.70 D_o, L_s = D_o.
 TEST_CANOPY = {"diameter_ft": 28.0, "cd": 0.75, "max_diameter_ratio": 0.70}
@@ -67,47 +61,3 @@ def load_rows(kind=None):
         for record in csv.DictReader(text.splitlines())
     ]
     return [row for row in rows if kind is None or row.kind == kind]
-
-
-@dataclass
-class TableComparison:
-    """The paper's calculated rows beside this project's values for them."""
-
-    rows: list
-    filling_time_s: np.ndarray
-    force_lbs: np.ndarray
-
-    @property
-    def filling_time_error_percent(self):
-        """This project's filling time against the paper's, in percent."""
-        return 100.0 * (self.filling_time_s / np.array([r.filling_time_s for r in self.rows]) - 1.0)
-
-    @property
-    def force_error_percent(self):
-        """This project's peak force against the paper's, in percent."""
-        return 100.0 * (self.force_lbs / np.array([r.force_lbs for r in self.rows]) - 1.0)
-
-
-def compare_calculated_tables(solver="closed"):
-    """Solve every calculated row of Tables I and II as the paper did.
-
-    The canopy is :data:`TEST_CANOPY` and the porosity Table IV's for the row's
-    weight and altitude.
-    """
-    rows = load_rows("calculated")
-    canopy = Canopy(**TEST_CANOPY)
-    filling_time = np.empty(len(rows))
-    force = np.empty(len(rows))
-    for weight in sorted({row.weight_lb for row in rows}):
-        index = [i for i, row in enumerate(rows) if row.weight_lb == weight]
-        solution = solve_opening(
-            weight,
-            np.array([rows[i].velocity_fps for i in index]),
-            canopy,
-            TableIVPorosity(int(weight)),
-            altitude_ft=np.array([rows[i].altitude_ft for i in index]),
-            solver=solver,
-        )
-        filling_time[index] = solution.filling_time_s
-        force[index] = solution.peak_force_lbs
-    return TableComparison(rows, filling_time, force)

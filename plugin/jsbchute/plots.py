@@ -185,8 +185,7 @@ def plot_method_comparison(measured, predictions):
 
 def plot_dispersion(rows, result, title):
     """Impact points with the 50 % and 95 % ellipses and the target, and histograms of force and t_f."""
-    from .mission import ellipse_points
-    from .montecarlo import impact_arrays
+    from .mission import ellipse_points, impact_arrays
 
     plt = _pyplot()
     north, east, force, filling_time = impact_arrays(rows)

@@ -15,7 +15,7 @@ from .methods import instant_opening, ramped_opening
 from .opening import solve_opening
 from .paper import TEST_CANOPY, TEST_WEIGHTS_LB
 from .porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
-from .validation import Drops, error_statistics, least_squares_curve
+from .validation import VARIANTS, Drops, error_statistics, least_squares_curve, solve_at_drops
 
 DEFAULT_ALTITUDES_FT = (0.0, 6000.0, 13000.0, 21000.0, 30000.0)
 #: Lowest release of a trajectory study: the load must open before the ground (sea level).
@@ -209,17 +209,10 @@ def compare_methods(writer, ramp_time_s):
     if not ramp_time_s > 0:
         raise InputError(f"ramp_time_s = {ramp_time_s:g} s is outside the accepted range (0, inf) s")
     drops = Drops.measured()
-    canopy = Canopy(**TEST_CANOPY)
-    drag_area = float(canopy.drag_area_ft2)
-    theory_force = np.empty(len(drops))
-    theory_time = np.empty(len(drops))
-    filling_time = np.empty(len(drops))
-    for weight in TEST_WEIGHTS_LB:
-        index = np.flatnonzero(drops.weight_lb == weight)
-        s = solve_opening(weight, drops.velocity_fps[index], canopy, TableIVPorosity(weight),
-                          altitude_ft=drops.altitude_ft[index])
-        theory_force[index], theory_time[index] = s.peak_force_lbs, s.peak_time_s
-        filling_time[index] = s.filling_time_s
+    drag_area = float(Canopy(**TEST_CANOPY).drag_area_ft2)
+    theory = solve_at_drops(VARIANTS[0], drops)
+    theory_force, theory_time, filling_time = (theory[key] for key in
+                                               ("peak_force_lbs", "peak_time_s", "filling_time_s"))
     sigma = density_ratio(drops.altitude_ft)
     no_ramp = np.full(len(drops), np.nan)
     # method -> (peak force, its time, ramp time)

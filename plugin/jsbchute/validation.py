@@ -91,10 +91,12 @@ def porosity_for(name, weight_lb):
     return TableIVPorosity(int(weight_lb)) if name == "table-iv" else TableVPorosity()
 
 
-def predict(variant, drops):
-    """Peak force [lb] and filling time [s] of ``variant`` at each drop (NaN where it does not apply)."""
-    force = np.full(len(drops), np.nan)
-    filling_time = np.full(len(drops), np.nan)
+def solve_at_drops(variant, drops):
+    """Peak force [lb], filling time [s] and time of the peak [s] of ``variant`` at each drop.
+
+    NaN where the variant does not apply (a weight it has no porosity for).
+    """
+    out = {key: np.full(len(drops), np.nan) for key in ("peak_force_lbs", "filling_time_s", "peak_time_s")}
     canopy = Canopy(**TEST_CANOPY)
     for weight in variant.weights:
         index = np.flatnonzero(drops.weight_lb == weight)
@@ -102,9 +104,15 @@ def predict(variant, drops):
             continue
         solution = solve_opening(weight, drops.velocity_fps[index], canopy, porosity_for(variant.porosity, weight),
                                  altitude_ft=drops.altitude_ft[index], solver=variant.solver)
-        force[index] = solution.peak_force_lbs
-        filling_time[index] = solution.filling_time_s
-    return force, filling_time
+        for key, values in out.items():
+            values[index] = getattr(solution, key)
+    return out
+
+
+def predict(variant, drops):
+    """Peak force [lb] and filling time [s] of ``variant`` at each drop (NaN where it does not apply)."""
+    out = solve_at_drops(variant, drops)
+    return out["peak_force_lbs"], out["filling_time_s"]
 
 
 def least_squares_curve(velocity, values, degree=3):
@@ -197,3 +205,35 @@ def validate(weight_lb=None, altitude_ft=None):
     _, closed_time = predictions["closed, Table IV"]
     predictions[FIELD_FACTOR] = (None, field_definition_filling_time(drops, closed_time))
     return Validation(drops, predictions)
+
+
+@dataclass
+class TableComparison:
+    """The paper's calculated rows beside this project's values for them."""
+
+    rows: list
+    filling_time_s: np.ndarray
+    force_lbs: np.ndarray
+
+    @property
+    def filling_time_error_percent(self):
+        """This project's filling time against the paper's, in percent."""
+        return 100.0 * (self.filling_time_s / np.array([r.filling_time_s for r in self.rows]) - 1.0)
+
+    @property
+    def force_error_percent(self):
+        """This project's peak force against the paper's, in percent."""
+        return 100.0 * (self.force_lbs / np.array([r.force_lbs for r in self.rows]) - 1.0)
+
+
+def compare_calculated_tables(solver="closed"):
+    """Solve every calculated row of Tables I and II as the paper did.
+
+    The canopy is :data:`~jsbchute.paper.TEST_CANOPY` and the porosity Table IV's
+    for the row's weight and altitude.
+    """
+    rows = load_rows("calculated")
+    drops = Drops(*(np.array([getattr(r, name) for r in rows]) for name in
+                    ("weight_lb", "altitude_ft", "velocity_fps", "force_lbs", "filling_time_s")))
+    force, filling_time = predict(Variant("paper's inputs", solver, "table-iv"), drops)
+    return TableComparison(rows, filling_time, force)
