@@ -21,8 +21,8 @@ import time
 from pathlib import Path
 
 from dask.distributed import LocalCluster
-from jsbchute.montecarlo import run_montecarlo
-from jsbchute.scenario import load_scenario
+from jsbchute.mission.montecarlo import run_montecarlo
+from jsbchute.mission.scenario import load_scenario
 
 SCENARIO = Path(__file__).resolve().parents[1] / "examples" / "g12-a22-carp.toml"
 

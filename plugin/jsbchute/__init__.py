@@ -1,11 +1,8 @@
 """jsbchute: parachute opening dynamics (Heinrich 1972) for JSBSim trajectories."""
 
-from .atmosphere import density_ratio
-from .canopy import Canopy
-from .drop import Drop, DropError, DropResult
-from .drop_output import write_outputs
+from .coupling.drop import Drop, DropError, DropResult
 from .errors import InputError
-from .opening import (
+from .opening.closed import (
     OpeningHistory,
     OpeningSolution,
     drag_parameter,
@@ -17,7 +14,10 @@ from .opening import (
     solve_opening,
     velocity_ratio,
 )
-from .porosity import TableIVPorosity, TableVPorosity
+from .output.tables import write_outputs
+from .physics.atmosphere import density_ratio
+from .physics.canopy import Canopy
+from .physics.porosity import TableIVPorosity, TableVPorosity
 
 __all__ = [
     "Canopy",

@@ -8,10 +8,10 @@ import json
 import sys
 from pathlib import Path
 
-from .canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
 from .errors import InputError
-from .opening import SOLVERS, solve_opening
-from .porosity import TableIVPorosity, TableVPorosity
+from .opening.closed import SOLVERS, solve_opening
+from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
+from .physics.porosity import TableIVPorosity, TableVPorosity
 from .units import to_default_unit
 
 POROSITY_TABLES = {"table-iv": "Table IV (by weight: 200, 440, 820 lb)", "table-v": "Table V (820 lb, averaged)"}
@@ -69,7 +69,7 @@ def _porosity(text, weight_lb):
 
 def _run_opening(args):
     if args.cases:
-        from .batch import run_batch
+        from .opening.batch import run_batch
 
         if not args.output:
             raise InputError("--cases needs --output, the CSV file to write")
@@ -91,7 +91,7 @@ def _run_opening(args):
     porosity = _porosity(args.porosity, weight)
     solution = solve_opening(weight, velocity, canopy, porosity, sigma=args.sigma, altitude_ft=altitude,
                              solver=args.solver)
-    from .prints import opening_record, opening_summary
+    from .output.text import opening_record, opening_summary
 
     inputs = {
         "weight_lb": weight, "velocity_fps": velocity, "altitude_ft": altitude, "diameter_ft": diameter,
@@ -114,8 +114,8 @@ def _tables_parser(subparsers):
 
 
 def _run_tables(args):
-    from .prints import tables_report
-    from .validation import compare_calculated_tables
+    from .output.text import tables_report
+    from .studies.validation import compare_calculated_tables
 
     print(tables_report(compare_calculated_tables(args.solver)))
     return 0
@@ -142,9 +142,9 @@ def _drop_parser(subparsers):
 
 
 def _run_drop(args):
-    from .drop import Drop, DropError, jsbsim_root
-    from .drop_output import summary_json, write_outputs
-    from .prints import drop_summary
+    from .coupling.drop import Drop, DropError, jsbsim_root
+    from .output.tables import summary_json, write_outputs
+    from .output.text import drop_summary
 
     if args.model and args.script:
         raise InputError("give either a run script or --model, not both")
@@ -191,7 +191,7 @@ def _velocities(text):
     parts = text.split(":")
     if len(parts) != 3:
         raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10")
-    from .studies import velocity_range
+    from .studies.sweeps import velocity_range
 
     return velocity_range(*_numbers(",".join(parts), "velocities"))
 
@@ -256,8 +256,8 @@ def _mission_parsers(subparsers):
 
 
 def _run_carp(args):
-    from .mission import find_carp
-    from .scenario import load_scenario
+    from .mission.carp import find_carp
+    from .mission.scenario import load_scenario
 
     carp = find_carp(load_scenario(args.scenario))
     if args.json:
@@ -276,9 +276,9 @@ def _run_carp(args):
 
 
 def _run_montecarlo(args):
-    from .montecarlo import read_samples, run_montecarlo, summary_text, write_kml
-    from .plots import plot_dispersion
-    from .scenario import load_scenario
+    from .mission.montecarlo import read_samples, run_montecarlo, summary_text, write_kml
+    from .mission.scenario import load_scenario
+    from .output.plots import plot_dispersion
 
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers = {args.workers}: give at least 1")
@@ -307,7 +307,7 @@ def _report_paths(paths):
 
 
 def _run_validate(args):
-    from .reports import run_validate
+    from .output.reports import run_validate
 
     paths = run_validate(args.output)
     print(paths["report"].read_text().split("## Beyond the paper")[0].strip())
@@ -316,14 +316,14 @@ def _run_validate(args):
 
 
 def _run_altitude_study(args):
-    from .reports import run_altitude_study
-    from .studies import check_weights
+    from .output.reports import run_altitude_study
+    from .studies.sweeps import check_weights
 
     weights = check_weights([int(w) if float(w).is_integer() else w for w in _numbers(args.weights, "weights")])
     altitudes = _numbers(args.altitudes, "altitudes")
     if not altitudes:
         raise InputError("--altitudes is empty; give altitudes in ft separated by commas")
-    from .atmosphere import ALTITUDE_LIMIT
+    from .physics.atmosphere import ALTITUDE_LIMIT
 
     for altitude in altitudes:
         ALTITUDE_LIMIT.check("altitude_ft", altitude)
@@ -334,7 +334,7 @@ def _run_altitude_study(args):
 
 
 def _run_sensitivity(args):
-    from .reports import run_sensitivity
+    from .output.reports import run_sensitivity
 
     paths = run_sensitivity(args.output, _velocities(args.velocities))
     print("\n".join(line for line in paths["report"].read_text().splitlines() if line.startswith("* ")))
@@ -343,7 +343,7 @@ def _run_sensitivity(args):
 
 
 def _run_compare(args):
-    from .reports import run_compare
+    from .output.reports import run_compare
 
     paths = run_compare(args.output, args.ramp_time)
     print("\n".join(line for line in paths["report"].read_text().splitlines() if line.startswith("| all")))

@@ -12,8 +12,8 @@
 import numpy as np
 import pytest
 from jsbchute import Canopy, Drop, DropError, solve_opening
-from jsbchute.atmosphere import SEA_LEVEL_DENSITY
-from jsbchute.drop import release_initialization
+from jsbchute.coupling.drop import release_initialization
+from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY
 
 #: JSBSim against the opening model with the same mass terms and t_f (measured:
 #: velocity within 0.1 %, force within 0.11 % of the peak, peak within 0.03 %).

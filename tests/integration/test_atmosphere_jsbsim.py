@@ -4,7 +4,7 @@ import jsbsim
 import numpy as np
 import pytest
 from jsbchute import density_ratio
-from jsbchute.atmosphere import SEA_LEVEL_DENSITY
+from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY
 
 #: Largest accepted difference in sigma from JSBSim, 0 to 100,000 ft.
 SIGMA_TOLERANCE = 1e-4

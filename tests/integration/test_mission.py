@@ -8,9 +8,9 @@ from pathlib import Path
 import pytest
 from jsbchute import InputError
 from jsbchute.cli import main
-from jsbchute.mission import find_carp, local_offset_ft, offset_position
-from jsbchute.montecarlo import run_montecarlo
-from jsbchute.scenario import load_scenario, parse_scenario
+from jsbchute.mission.carp import find_carp, local_offset_ft, offset_position
+from jsbchute.mission.montecarlo import run_montecarlo
+from jsbchute.mission.scenario import load_scenario, parse_scenario
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "examples").glob("*.toml"))
 G12 = next(p for p in EXAMPLES if p.name == "g12-a22-carp.toml")

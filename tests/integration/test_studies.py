@@ -89,7 +89,7 @@ def test_unwritable_output_exit_2(tmp_path, capsys):
 
 
 def test_interrupted_sweep_keeps_finished_rows(tmp_path, monkeypatch):
-    from jsbchute import studies
+    from jsbchute.studies import sweeps as studies
 
     calls = {"n": 0}
     original = studies.solve_opening

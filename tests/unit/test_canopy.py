@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from jsbchute.canopy import (
+from jsbchute.physics.canopy import (
     Canopy,
     apparent_mass,
     apparent_mass_slope,

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-from jsbchute.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
-from jsbchute.methods import instant_opening, ramped_opening
+from jsbchute.opening.baselines import instant_opening, ramped_opening
+from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from scipy.integrate import solve_ivp
 
 

@@ -41,7 +41,7 @@ def test_converged_in_steps(test_canopy):
 
 def test_volume_reaches_max_volume_at_filling_time(test_canopy):
     """Integrate eqn 3 independently at the solver's t_f and velocity history."""
-    from jsbchute.canopy import inlet_diameter, projected_diameter
+    from jsbchute.physics.canopy import inlet_diameter, projected_diameter
 
     s = solve_opening(440, 300, test_canopy, 0.051, altitude_ft=13000, solver="numerical")
     T = np.linspace(0.0, 1.0, 4001)

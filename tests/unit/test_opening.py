@@ -13,9 +13,9 @@ from jsbchute import (
     solve_opening,
     velocity_ratio,
 )
-from jsbchute.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
-from jsbchute.canopy import apparent_mass, included_mass
-from jsbchute.opening import ADDED_MASS_CONSTANT, DRAG_CONSTANT, MASS_CONSTANT
+from jsbchute.opening.closed import ADDED_MASS_CONSTANT, DRAG_CONSTANT, MASS_CONSTANT
+from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
+from jsbchute.physics.canopy import apparent_mass, included_mass
 from scipy.integrate import solve_ivp
 
 

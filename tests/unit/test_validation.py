@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 from jsbchute import InputError
-from jsbchute.validation import Drops, error_statistics, field_definition_filling_time, paper_curve_at, validate
+from jsbchute.studies.validation import Drops, error_statistics, field_definition_filling_time, paper_curve_at, validate
 
 
 def test_there_are_76_measured_drops():

@@ -65,10 +65,10 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from .atmosphere import STANDARD_GRAVITY
-from .canopy import Canopy, apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
-from .errors import InputError
-from .opening import solve_opening
+from ..errors import InputError
+from ..opening.closed import solve_opening
+from ..physics.atmosphere import STANDARD_GRAVITY
+from ..physics.canopy import Canopy, apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
 
 #: Canopy properties every parachute model must declare.
 CANOPY_PROPERTIES = {
@@ -108,10 +108,11 @@ def jsbsim_root():
     In a source checkout it is the repository root; an installed package
     carries a copy in ``jsbchute/jsbsim_root``.
     """
-    source = Path(__file__).resolve().parents[2]
+    package = Path(__file__).resolve().parents[1]
+    source = package.parents[1]
     if (source / "aircraft").is_dir() and (source / "scripts").is_dir():
         return source
-    return Path(__file__).resolve().parent / "jsbsim_root"
+    return package / "jsbsim_root"
 
 
 class DropError(InputError):

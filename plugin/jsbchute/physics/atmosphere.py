@@ -8,7 +8,7 @@ the test suite checks it against JSBSim's own ``atmosphere/rho-slugs_ft3`` over
 
 import numpy as np
 
-from .errors import Limit
+from ..errors import Limit
 
 #: Sea-level density of the 1976 standard atmosphere, 1.225 kg/m^3 [slug/ft^3].
 SEA_LEVEL_DENSITY = 0.0023768924

@@ -45,7 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import InputError
+from ..errors import InputError
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -69,7 +69,7 @@ DISTRIBUTIONS = {"normal": ("mean", "sd"), "uniform": ("low", "high"), "triangul
 
 def knots_to_fps(value):
     """A speed in knots, in ft/s (Pint)."""
-    from .units import registry
+    from ..units import registry
 
     return float(registry().Quantity(value, "knot").to("ft/s").magnitude)
 
@@ -192,7 +192,7 @@ def _true_airspeed(aircraft, altitude_ft):
         raise InputError("aircraft: give exactly one of true_airspeed_kt and indicated_airspeed_kt")
     speed = knots_to_fps(_in_range(f"aircraft.{given[0]}", aircraft[given[0]], 1.0, 600.0, "kt"))
     if given[0] == "indicated_airspeed_kt":
-        from .atmosphere import density_ratio
+        from ..physics.atmosphere import density_ratio
 
         # Indicated (equivalent, incompressible at drop speeds) to true: divide by sqrt(sigma).
         speed /= math.sqrt(float(density_ratio(altitude_ft)))
@@ -267,7 +267,7 @@ def parse_scenario(data, path="<scenario>"):
     static_line = (_in_range("deployment.static_line_ft", deployment["static_line_ft"], 0.0, 500.0, "ft")
                    if "static_line_ft" in deployment else None)
     delay = _in_range("deployment.delay_s", deployment["delay_s"], 0.0, 600.0, "s") if "delay_s" in deployment else None
-    from .drop import jsbsim_root
+    from ..coupling.drop import jsbsim_root
 
     model = load["model"]
     models = sorted(p.name for p in (jsbsim_root() / "aircraft").iterdir() if p.is_dir())

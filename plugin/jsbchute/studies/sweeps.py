@@ -8,13 +8,13 @@ from pathlib import Path
 
 import numpy as np
 
-from .atmosphere import density_ratio
-from .canopy import Canopy
-from .errors import InputError
-from .methods import instant_opening, ramped_opening
-from .opening import solve_opening
-from .paper import TEST_CANOPY, TEST_WEIGHTS_LB
-from .porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
+from ..errors import InputError
+from ..opening.baselines import instant_opening, ramped_opening
+from ..opening.closed import solve_opening
+from ..paper import TEST_CANOPY, TEST_WEIGHTS_LB
+from ..physics.atmosphere import density_ratio
+from ..physics.canopy import Canopy
+from ..physics.porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
 from .validation import VARIANTS, Drops, error_statistics, least_squares_curve, solve_at_drops
 
 DEFAULT_ALTITUDES_FT = (0.0, 6000.0, 13000.0, 21000.0, 30000.0)
@@ -103,7 +103,7 @@ def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=N
     ground) and the velocity, deploys at release and opens with the closed form's
     t_f and Table IV porosity; the points are plotted at the drop's own snatch velocity.
     """
-    from .drop import Drop, DropError
+    from ..coupling.drop import Drop, DropError
 
     points = {}
     porosity_at = {w: TableIVPorosity(w) for w in weights}

@@ -34,10 +34,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import porosity as porosity_module
-from .atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY, check_density_ratio, density_ratio
-from .canopy import Canopy
-from .errors import InputError, Limit, check_range
+from ..errors import InputError, Limit, check_range
+from ..physics import porosity as porosity_module
+from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY, check_density_ratio, density_ratio
+from ..physics.canopy import Canopy
 
 #: Eqn 10: payload mass on the scale rho D_o^3 / 118.9, 118.9 / rho_0 [ft^3/slug].
 MASS_CONSTANT = 5.0e4

@@ -2,12 +2,11 @@
 
 import numpy as np
 
-from .canopy import Canopy
-from .csvout import RowWriter
-from .opening import solve_opening
-from .paper import TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
-from .porosity import TEST_ALTITUDES_FT, TableIVPorosity
-from .studies import (
+from ..opening.closed import solve_opening
+from ..paper import TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
+from ..physics.canopy import Canopy
+from ..physics.porosity import TEST_ALTITUDES_FT, TableIVPorosity
+from ..studies.sweeps import (
     ALTITUDE_COLUMNS,
     COMPARE_COLUMNS,
     SENSITIVITY_CASES,
@@ -22,7 +21,8 @@ from .studies import (
     sensitivity_study,
     trajectory_altitude_study,
 )
-from .validation import FIELD_FACTOR, PAPER, VARIANTS, validate
+from ..studies.validation import FIELD_FACTOR, PAPER, VARIANTS, validate
+from .tables import RowWriter
 
 STATISTICS_COLUMNS = ("group", "variant", "quantity", "n", "mean_log_ratio", "rms_log_ratio",
                       "median_abs_error_percent")

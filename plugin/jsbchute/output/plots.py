@@ -83,7 +83,7 @@ def plot_validation(drops, weight, quantity, theory_curves, paper_points):
     paper_points : dict
         altitude -> (velocities, values) of the paper's calculated rows (may be empty).
     """
-    from .validation import least_squares_curve
+    from ..studies.validation import least_squares_curve
 
     plt = _pyplot()
     altitudes = sorted(theory_curves)
@@ -185,7 +185,7 @@ def plot_method_comparison(measured, predictions):
 
 def plot_dispersion(rows, result, title):
     """Impact points with the 50 % and 95 % ellipses and the target, and histograms of force and t_f."""
-    from .mission import ellipse_points, impact_arrays
+    from ..mission.carp import ellipse_points, impact_arrays
 
     plt = _pyplot()
     north, east, force, filling_time = impact_arrays(rows)

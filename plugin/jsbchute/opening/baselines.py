@@ -15,7 +15,7 @@ t_r the drag area is constant and the force falls with v^2).
 
 import numpy as np
 
-from .atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
+from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 
 
 def instant_opening(weight_lb, velocity_fps, sigma, drag_area_ft2):

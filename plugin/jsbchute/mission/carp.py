@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .drop import Drop, DropError
-from .errors import InputError
+from ..coupling.drop import Drop, DropError
+from ..errors import InputError
 from .scenario import TURBULENCE
 
 #: WGS84 semi-major axis [ft] and first eccentricity squared.

@@ -4,12 +4,12 @@ import csv
 
 import numpy as np
 
-from .atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT, density_ratio
-from .canopy import CD_LIMIT, DIAMETER_LIMIT, DIAMETER_RATIO_LIMIT, LINE_LENGTH_LIMIT, Canopy
-from .csvout import RowWriter
-from .errors import InputError
-from .opening import VELOCITY_LIMIT, WEIGHT_LIMIT, solve_opening
-from .porosity import POROSITY_LIMIT
+from ..errors import InputError
+from ..output.tables import RowWriter
+from ..physics.atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT, density_ratio
+from ..physics.canopy import CD_LIMIT, DIAMETER_LIMIT, DIAMETER_RATIO_LIMIT, LINE_LENGTH_LIMIT, Canopy
+from ..physics.porosity import POROSITY_LIMIT
+from .closed import VELOCITY_LIMIT, WEIGHT_LIMIT, solve_opening
 
 REQUIRED_COLUMNS = ("weight_lb", "altitude_ft", "velocity_fps", "diameter_ft", "cd", "porosity", "max_diameter_ratio")
 OPTIONAL_COLUMNS = ("line_length_ft", "sigma")

@@ -23,11 +23,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .canopy import Canopy
-from .errors import InputError
-from .opening import solve_opening
-from .paper import TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
-from .porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
+from ..errors import InputError
+from ..opening.closed import solve_opening
+from ..paper import TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
+from ..physics.canopy import Canopy
+from ..physics.porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
 
 #: How far outside the paper's calculated velocities its curve is still read [ft/s].
 PAPER_CURVE_MARGIN_FPS = 25.0

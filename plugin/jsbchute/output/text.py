@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from .csvout import json_ready
-from .paper import TABLE_OF_WEIGHT
+from ..paper import TABLE_OF_WEIGHT
+from .tables import json_ready
 
 #: Output keys of one opening, in order, with their labels and units.
 OPENING_FIELDS = (

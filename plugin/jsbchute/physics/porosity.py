@@ -14,8 +14,8 @@ References
 
 import numpy as np
 
+from ..errors import InputError, Limit
 from .atmosphere import density_ratio
-from .errors import InputError, Limit
 
 #: Largest accepted effective porosity: above 1/2.2 the inflow velocity of
 #: eqn 5 at full inflation, 2.2 c v, would exceed the system velocity.

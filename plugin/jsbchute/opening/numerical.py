@@ -30,8 +30,9 @@ for all cases at once.
 
 import numpy as np
 
-from .atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
-from .canopy import (
+from ..errors import check_range
+from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
+from ..physics.canopy import (
     apparent_mass,
     apparent_mass_slope,
     included_mass,
@@ -39,7 +40,6 @@ from .canopy import (
     inlet_diameter,
     projected_diameter,
 )
-from .errors import check_range
 
 #: Growth factor between the trial filling times that bracket the root.
 _SCAN_FACTOR = 1.5
@@ -275,7 +275,7 @@ def _parabolic_peak(values, u):
 
 def _history_factory(T_nodes, node_values, t_f):
     """History function on any T grid, interpolated linearly between the nodes."""
-    from .opening import OpeningHistory
+    from .closed import OpeningHistory
 
     def factory(shape):
         def history(T):

@@ -14,10 +14,10 @@ import os
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
-from .csvout import RowWriter
-from .errors import InputError
-from .mission import SAMPLE_COLUMNS, dispersion, find_carp, run_samples
-from .studies import prepare_output
+from ..errors import InputError
+from ..output.tables import RowWriter
+from ..studies.sweeps import prepare_output
+from .carp import SAMPLE_COLUMNS, dispersion, find_carp, run_samples
 
 #: Samples per Dask task: large enough to hide the scheduling, small enough to balance.
 CHUNK_SAMPLES = 10
@@ -131,7 +131,7 @@ def write_kml(path, scenario, carp, rows, result):
     """Impact points, the target, the release point and the dispersion ellipses as KML."""
     import xml.etree.ElementTree as ET
 
-    from .mission import ellipse_points, offset_position
+    from .carp import ellipse_points, offset_position
 
     kml = ET.Element("kml", xmlns="http://www.opengis.net/kml/2.2")
     document = ET.SubElement(kml, "Document")

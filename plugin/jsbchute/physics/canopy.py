@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import Limit
+from ..errors import Limit
 
 #: The theory's maximum projected diameter ratio D_pmax / D_o: a flat circular
 #: canopy inflated to a hemisphere, D_max = 2 D_o / pi (section 3).
