@@ -11,10 +11,8 @@ from pathlib import Path
 from .errors import InputError
 from .opening.closed import SOLVERS, solve_opening
 from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
-from .physics.porosity import TableIVPorosity, TableVPorosity
+from .physics.porosity import POROSITY_TABLES, porosity_table
 from .units import to_default_unit
-
-POROSITY_TABLES = {"table-iv": "Table IV (by weight: 200, 440, 820 lb)", "table-v": "Table V (820 lb, averaged)"}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -56,10 +54,8 @@ def _opening_parser(subparsers):
 def _porosity(text, weight_lb):
     if text is None:
         raise InputError(f"--porosity is required: a number from 0 to 1/2.2, or one of {', '.join(POROSITY_TABLES)}")
-    if text.lower() == "table-iv":
-        return TableIVPorosity(round(weight_lb))
-    if text.lower() == "table-v":
-        return TableVPorosity()
+    if text.lower() in POROSITY_TABLES:
+        return porosity_table(text, weight_lb)
     try:
         return float(text)
     except ValueError:

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 from jsbchute import Canopy, InputError, TableIVPorosity, TableVPorosity, density_ratio, solve_opening
-from jsbchute.physics.porosity import TABLE_V
+from jsbchute.paper import TABLE_V
 
 
 @pytest.mark.parametrize("weight, expected", [(200, [0.0505, 0.050, 0.046]), (440, [0.054, 0.051, 0.048]),

@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from ..paper import FIGURES
+
 
 def plot_drop(result):
     """Altitude, airspeed, the opening force and the ground track of one drop.
@@ -63,10 +65,6 @@ def _pyplot():
     return plt
 
 
-#: Figure numbers of the paper for each weight: (forces, filling times).
-PAPER_FIGURES = {200: (3, 6), 440: (4, 7), 820: (5, 8)}
-
-
 def plot_validation(drops, weight, quantity, theory_curves, paper_points):
     """Measured drops and least-squares curves for one weight, as Figs 3-8: one panel per altitude.
 
@@ -90,7 +88,7 @@ def plot_validation(drops, weight, quantity, theory_curves, paper_points):
     figure, axes = plt.subplots(1, len(altitudes), figsize=(4.2 * len(altitudes), 4), sharey=True,
                                 constrained_layout=True)
     label = "opening force [lb]" if quantity == "force_lbs" else "filling time [s]"
-    number = PAPER_FIGURES[int(weight)][0 if quantity == "force_lbs" else 1]
+    number = FIGURES[int(weight)][0 if quantity == "force_lbs" else 1]
     figure.suptitle(f"Measured and calculated {label.split(' [')[0]}s, W_s = {weight:.0f} lb (as the paper's Fig. {number})")
     for axis, altitude in zip(np.atleast_1d(axes), altitudes):
         mask = (drops.weight_lb == weight) & (drops.altitude_ft == altitude)

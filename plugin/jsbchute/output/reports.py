@@ -3,9 +3,9 @@
 import numpy as np
 
 from ..opening.closed import solve_opening
-from ..paper import TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
+from ..paper import FIGURES, SECTION_9_CLAIMS, TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
 from ..physics.canopy import Canopy
-from ..physics.porosity import TEST_ALTITUDES_FT, TableIVPorosity
+from ..physics.porosity import TableIVPorosity
 from ..studies.sweeps import (
     ALTITUDE_COLUMNS,
     COMPARE_COLUMNS,
@@ -61,7 +61,7 @@ def _find(rows, **match):
 
 def run_validate(output):
     """`jsbchute validate`: every drop scored, statistics, Figs 3-8 and a report. Returns the paths."""
-    from .plots import PAPER_FIGURES, plot_validation
+    from .plots import plot_validation
 
     directory = prepare_output(output)
     result = validate()
@@ -102,7 +102,7 @@ def run_validate(output):
                 rows = [r for r in calculated if r.weight_lb == weight and r.altitude_ft == h]
                 if rows:
                     paper[h] = ([r.velocity_fps for r in rows], [getattr(r, quantity) for r in rows])
-            number = PAPER_FIGURES[weight][0 if quantity == "force_lbs" else 1]
+            number = FIGURES[weight][0 if quantity == "force_lbs" else 1]
             name = f"fig{number}-{'force' if quantity == 'force_lbs' else 'filling-time'}-{weight}lb.png"
             figures.append(_save(plot_validation(drops, weight, quantity, theory, paper), directory / name))
     paths["figures"] = figures
@@ -244,19 +244,11 @@ def run_sensitivity(output, velocities):
             "figures": figures, "report": report}
 
 
-#: Section 9's figures: case -> (the paper's words, its force change at 400 fps in percent).
-PAPER_SENSITIVITY = {
-    "D_pmax 0.68 D_o": ("about 10 % more force at 400 fps", 10.0),
-    "C_D 0.80": ("about 3 % more force at 400 fps (C_D 0.7 to 0.8)", 3.0),
-    "Table V porosity (820 lb)": ("5 % more force or less (820 lb)", 5.0),
-}
-
-
 def sensitivity_report(changes, figures):
     lines = ["# Sensitivity to the inputs (section 9)", "",
              ("Changes against the base case (D_pmax 0.70 D_o, C_D 0.75, Table IV porosity; C_D 0.80 against "
              "C_D 0.70) at the snatch velocity nearest 400 fps, closed solver."), ""]
-    for case, (words, _) in PAPER_SENSITIVITY.items():
+    for case, (words, _) in SECTION_9_CLAIMS.items():
         rows = [r for r in changes if r["case"] == case]
         forces = [r["force_change_percent"] for r in rows]
         lines.append(f"* **{case}**: the paper, {words}; this project, {min(forces):+.1f} % to "

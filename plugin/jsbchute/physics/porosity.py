@@ -15,32 +15,13 @@ References
 import numpy as np
 
 from ..errors import InputError, Limit
+from ..paper import TABLE_IV, TABLE_V, TEST_ALTITUDES_FT
 from .atmosphere import density_ratio
 
 #: Largest accepted effective porosity: above 1/2.2 the inflow velocity of
 #: eqn 5 at full inflation, 2.2 c v, would exceed the system velocity.
 MAX_POROSITY = 1.0 / 2.2
 POROSITY_LIMIT = Limit(0.0, MAX_POROSITY, high_inclusive=False)
-
-#: Altitudes of the field tests [ft].
-TEST_ALTITUDES_FT = (6000.0, 13000.0, 21000.0)
-
-#: Table IV, effective porosity used for Figs 3-8, by suspended weight [lb].
-#: The OCR of the table's heading is ambiguous; the 440 lb rows of Table II are
-#: reproduced with the second column, which Table V also gives for 820 lb.
-TABLE_IV = {
-    200: (0.0505, 0.050, 0.046),
-    440: (0.054, 0.051, 0.048),
-    820: (0.054, 0.051, 0.048),
-}
-
-#: Table V, averaged porosity c-bar for the 820 lb canopy:
-#: altitude [ft] -> (snatch velocities [ft/s], c-bar).
-TABLE_V = {
-    6000.0: ((250.0, 300.0, 350.0), (0.0453, 0.0448, 0.0443)),
-    13000.0: ((300.0, 325.0, 350.0), (0.0409, 0.0404, 0.0399)),
-    21000.0: ((300.0, 350.0, 400.0), (0.0360, 0.0355, 0.0348)),
-}
 
 _TEST_SIGMAS = density_ratio(TEST_ALTITUDES_FT)
 
@@ -79,7 +60,7 @@ class TableIVPorosity:
     def __init__(self, weight_lb):
         if weight_lb not in TABLE_IV:
             accepted = ", ".join(str(w) for w in TABLE_IV)
-            raise InputError(f"Table IV porosity has no weight_lb = {weight_lb:g}; accepted: {accepted}")
+            raise InputError(f"Table IV porosity has no weight_lb = {weight_lb}; accepted: {accepted}")
         self.weight_lb = weight_lb
 
     def __call__(self, sigma, velocity_fps):
@@ -123,6 +104,40 @@ class TableVPorosity:
 
     def __repr__(self):
         return "TableVPorosity()"
+
+
+#: The paper's porosity tables by name, with what each covers.
+POROSITY_TABLES = {
+    "table-iv": "Table IV (by weight: 200, 440, 820 lb)",
+    "table-v": "Table V (820 lb, averaged)",
+}
+
+
+def porosity_table(name, weight_lb=None):
+    """The paper's porosity table called ``name`` (see :data:`POROSITY_TABLES`).
+
+    Parameters
+    ----------
+    name : {"table-iv", "table-v"}
+        Case-insensitive.
+    weight_lb : float, optional
+        Suspended weight [lb]; Table IV needs one of 200, 440, 820.
+
+    Returns
+    -------
+    TableIVPorosity or TableVPorosity
+
+    Examples
+    --------
+    >>> porosity_table("Table-IV", 440)
+    TableIVPorosity(440)
+    """
+    key = str(name).lower()
+    if key == "table-iv":
+        return TableIVPorosity(round(weight_lb) if weight_lb is not None else None)
+    if key == "table-v":
+        return TableVPorosity()
+    raise InputError(f"porosity table {name!r} is not known; accepted: {', '.join(POROSITY_TABLES)}")
 
 
 def evaluate(porosity, sigma, velocity_fps):

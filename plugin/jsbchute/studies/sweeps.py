@@ -11,10 +11,10 @@ import numpy as np
 from ..errors import InputError
 from ..opening.baselines import instant_opening, ramped_opening
 from ..opening.closed import solve_opening
-from ..paper import TEST_CANOPY, TEST_WEIGHTS_LB
+from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB
 from ..physics.atmosphere import density_ratio
 from ..physics.canopy import Canopy
-from ..physics.porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
+from ..physics.porosity import TableIVPorosity, porosity_table
 from .validation import VARIANTS, Drops, error_statistics, least_squares_curve, solve_at_drops
 
 DEFAULT_ALTITUDES_FT = (0.0, 6000.0, 13000.0, 21000.0, 30000.0)
@@ -165,7 +165,7 @@ def sensitivity_study(writer, velocities, progress=None):
         canopy = Canopy(TEST_CANOPY["diameter_ft"], cd, ratio)
         weights = (820,) if table == "table-v" else TEST_WEIGHTS_LB
         for weight in weights:
-            porosity = TableVPorosity() if table == "table-v" else TableIVPorosity(weight)
+            porosity = porosity_table(table, weight)
             for altitude in TEST_ALTITUDES_FT:
                 s = solve_opening(weight, velocities, canopy, porosity, altitude_ft=altitude)
                 for k, v in enumerate(velocities):

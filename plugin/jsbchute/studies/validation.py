@@ -25,9 +25,9 @@ import numpy as np
 
 from ..errors import InputError
 from ..opening.closed import solve_opening
-from ..paper import TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
+from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
 from ..physics.canopy import Canopy
-from ..physics.porosity import TEST_ALTITUDES_FT, TableIVPorosity, TableVPorosity
+from ..physics.porosity import porosity_table
 
 #: How far outside the paper's calculated velocities its curve is still read [ft/s].
 PAPER_CURVE_MARGIN_FPS = 25.0
@@ -86,11 +86,6 @@ class Drops:
         return sorted({(float(w), float(h)) for w, h in zip(self.weight_lb, self.altitude_ft)})
 
 
-def porosity_for(name, weight_lb):
-    """The porosity object of ``name`` ("table-iv" or "table-v") for a test weight."""
-    return TableIVPorosity(int(weight_lb)) if name == "table-iv" else TableVPorosity()
-
-
 def solve_at_drops(variant, drops):
     """Peak force [lb], filling time [s] and time of the peak [s] of ``variant`` at each drop.
 
@@ -102,7 +97,7 @@ def solve_at_drops(variant, drops):
         index = np.flatnonzero(drops.weight_lb == weight)
         if index.size == 0:
             continue
-        solution = solve_opening(weight, drops.velocity_fps[index], canopy, porosity_for(variant.porosity, weight),
+        solution = solve_opening(weight, drops.velocity_fps[index], canopy, porosity_table(variant.porosity, weight),
                                  altitude_ft=drops.altitude_ft[index], solver=variant.solver)
         for key, values in out.items():
             values[index] = getattr(solution, key)

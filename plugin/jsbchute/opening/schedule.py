@@ -1,0 +1,88 @@
+"""The inflation schedule: how the drag area and the air masses grow with T = t / t_f.
+
+An opening model's schedule is what a trajectory needs from it after snatch:
+the drag area (C_D S)(T), the included plus apparent air mass m_i + m_a
+(eqns 8 and 9) and its rate. The numerical solver integrates with the same
+schedule that the JSBSim drop writes, so the two cannot drift apart.
+
+References
+----------
+.. [1] H. G. Heinrich, "A linearised theory of parachute opening dynamics",
+   The Aeronautical Journal, vol. 76, no. 744, pp. 723-731, December 1972.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..physics.canopy import apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
+
+
+@dataclass(frozen=True)
+class InflationSchedule:
+    """Drag area and air mass of an opening canopy as functions of T = t / t_f.
+
+    Parameters
+    ----------
+    drag_area_max_ft2 : float or numpy.ndarray
+        Drag area of the inflated canopy (C_D S)_max [ft^2].
+    diameter_ft : float or numpy.ndarray
+        Nominal diameter D_o [ft], which scales the air masses of eqns 8 and 9.
+    filling_time_s : float or numpy.ndarray
+        t_f [s]; 0 for a canopy that is open at snatch.
+    area_exponent : float or numpy.ndarray
+        n in S_p / S_p,max = T^n; 1 is the paper's linear growth.
+    air_masses : bool
+        Whether the included and apparent air masses act (False for the
+        baselines that other trajectory tools use, which have none).
+
+    Notes
+    -----
+    With s = T^n the projected-area fraction, the drag area is
+    (C_D S)_max s, the air mass m_i(s) + m_a(s) of eqns 8 and 9 and its rate
+    (dm_i/ds + dm_a/ds) (ds/dT) / t_f. Beyond T = 1 the canopy stays full:
+    s = 1 and the rate is zero.
+    """
+
+    drag_area_max_ft2: object
+    diameter_ft: object
+    filling_time_s: object
+    area_exponent: object = 1.0
+    air_masses: bool = True
+
+    def area_fraction(self, T):
+        """Projected-area fraction s = T^n [-], 1 from T = 1 on."""
+        return np.clip(T, 0.0, 1.0) ** self.area_exponent
+
+    def area_fraction_rate(self, T):
+        """ds/dT [-]; zero from T = 1 on."""
+        T = np.asarray(T, dtype=float)
+        growing = (T >= 0.0) & (T < 1.0)
+        return np.where(growing, self.area_exponent * np.clip(T, 0.0, 1.0) ** (self.area_exponent - 1.0), 0.0)
+
+    def drag_area_ft2(self, T):
+        """Drag area (C_D S)(T) [ft^2]."""
+        return self.drag_area_max_ft2 * self.area_fraction(T)
+
+    def air_mass_slugs(self, T, density):
+        """Included plus apparent air mass m_i + m_a, eqns 8 and 9 [slug].
+
+        Parameters
+        ----------
+        T : array_like
+            Dimensionless time t / t_f [-].
+        density : array_like
+            Air density rho [slug/ft^3].
+        """
+        if not self.air_masses:
+            return np.zeros(np.broadcast_shapes(np.shape(T), np.shape(density)))
+        s = self.area_fraction(T)
+        return included_mass(density, self.diameter_ft, s) + apparent_mass(density, self.diameter_ft, s)
+
+    def air_mass_rate_slugs_per_s(self, T, density):
+        """Rate of the air mass d(m_i + m_a)/dt [slug/s] (zero without air masses or after T = 1)."""
+        if not self.air_masses:
+            return np.zeros(np.broadcast_shapes(np.shape(T), np.shape(density)))
+        s = self.area_fraction(T)
+        slope = included_mass_slope(density, self.diameter_ft, s) + apparent_mass_slope(density, self.diameter_ft, s)
+        return slope * self.area_fraction_rate(T) / self.filling_time_s
