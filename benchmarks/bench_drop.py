@@ -61,9 +61,9 @@ def main():
     parser.add_argument("--repeats", type=int, default=9)
     args = parser.parse_args()
     reference = Drop(SCRIPT).run().summary
-    drag_area = reference["canopy"]["cd"] * 3.141592653589793 * reference["canopy"]["diameter_ft"] ** 2 / 4
+    drag_area = reference.canopy["cd"] * 3.141592653589793 * reference.canopy["diameter_ft"] ** 2 / 4
     with tempfile.TemporaryDirectory() as directory:
-        script = bare_script(directory, reference["snatch_time_s"], reference["filling_time_s"], drag_area)
+        script = bare_script(directory, reference.snatch_time_s, reference.filling_time_s, drag_area)
         landing = run_bare(script)
         times = {"bare": [], "closed": [], "numerical": []}
         for _ in range(args.repeats):
@@ -71,7 +71,7 @@ def main():
             times["closed"].append(timed(lambda: Drop(SCRIPT).run()))
             times["numerical"].append(timed(lambda: Drop(SCRIPT, solver="numerical").run()))
     medians = {key: statistics.median(values) for key, values in times.items()}
-    print(f"{SCRIPT}: coupled drop lands at {reference['landing_time_s']:.1f} s, bare ramp at {landing:.1f} s")
+    print(f"{SCRIPT}: coupled drop lands at {reference.landing_time_s:.1f} s, bare ramp at {landing:.1f} s")
     for key in ("bare", "closed", "numerical"):
         ratio = medians[key] / medians["bare"]
         print(f"  {key:<10} median {medians[key] * 1e3:7.1f} ms of {args.repeats}  ({ratio:.2f} x bare)")

@@ -1,7 +1,7 @@
 """jsbchute: parachute opening dynamics (Heinrich 1972) for JSBSim trajectories."""
 
-from .coupling.drop import Drop, DropError, DropResult
-from .errors import InputError
+from .coupling.drop import Drop, DropResult, DropSummary, Status
+from .errors import DropError, InputError
 from .opening.closed import (
     OpeningHistory,
     OpeningSolution,
@@ -24,9 +24,11 @@ __all__ = [
     "Drop",
     "DropError",
     "DropResult",
+    "DropSummary",
     "InputError",
     "OpeningHistory",
     "OpeningSolution",
+    "Status",
     "TableIVPorosity",
     "TableVPorosity",
     "density_ratio",

@@ -138,7 +138,8 @@ def _drop_parser(subparsers):
 
 
 def _run_drop(args):
-    from .coupling.drop import Drop, DropError, jsbsim_root
+    from .coupling.drop import Drop, jsbsim_root
+    from .errors import DropError
     from .output.tables import summary_json, write_outputs
     from .output.text import drop_summary
 

@@ -13,6 +13,19 @@ class InputError(ValueError):
     """
 
 
+class DropError(InputError):
+    """A drop that could not be set up or did not reach snatch.
+
+    ``status`` is the drop's :class:`~jsbchute.coupling.drop.Status` (None when
+    the drop could not be set up at all) and ``result`` what was simulated.
+    """
+
+    def __init__(self, message, result=None, status=None):
+        super().__init__(message)
+        self.result = result
+        self.status = status
+
+
 @dataclass(frozen=True)
 class Limit:
     """The accepted range of one input.

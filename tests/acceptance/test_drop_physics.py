@@ -74,10 +74,9 @@ def _inflation(result):
 
 def _model(result, **options):
     s = result.summary
-    c = s["canopy"]
+    c = s.canopy
     canopy = Canopy(c["diameter_ft"], c["cd"], c["max_diameter_ratio"], c["line_length_ft"])
-    return solve_opening(s["weight_lb"], s["snatch_velocity_fps"], canopy, c["porosity"], sigma=s["snatch_sigma"],
-                         **options)
+    return solve_opening(s.weight_lb, s.snatch_velocity_fps, canopy, c["porosity"], sigma=s.snatch_sigma, **options)
 
 
 def _differences(jsbsim_inflation, solution):
@@ -94,16 +93,16 @@ def gravity_free(tmp_path_factory):
 
 
 def test_gravity_free_deployment_is_horizontal(gravity_free):
-    assert abs(gravity_free.summary["snatch_flight_path_deg"]) < 1e-3
+    assert abs(gravity_free.summary.snatch_flight_path_deg) < 1e-3
 
 
 def test_gravity_free_matches_the_same_mass_terms(gravity_free):
     inflation = _inflation(gravity_free)
-    model = _model(gravity_free, solver="numerical", filling_time_s=gravity_free.summary["filling_time_s"])
+    model = _model(gravity_free, solver="numerical", filling_time_s=gravity_free.summary.filling_time_s)
     v_error, f_error = _differences(inflation, model)
     assert v_error < SAME_EQUATIONS_TOLERANCE, f"velocity differs by up to {100 * v_error:.2f} %"
     assert f_error < SAME_EQUATIONS_TOLERANCE, f"force differs by up to {100 * f_error:.2f} % of the peak"
-    peak = gravity_free.summary["peak_force_lbs"] / float(model.peak_force_lbs) - 1
+    peak = gravity_free.summary.peak_force_lbs / float(model.peak_force_lbs) - 1
     assert abs(peak) < SAME_EQUATIONS_TOLERANCE, f"peak force differs by {100 * peak:+.2f} %"
 
 
@@ -133,8 +132,8 @@ def test_gravity_free_against_the_closed_form(gravity_free):
 def test_with_gravity_matches_the_point_mass_equations(model, altitude, velocity, tmp_path):
     result = _drop(tmp_path, model=model, altitude=altitude, velocity=velocity)
     solution = _model(result, solver="numerical", gravity=True,
-                      flight_path_angle_deg=result.summary["snatch_flight_path_deg"],
-                      filling_time_s=result.summary["filling_time_s"])
+                      flight_path_angle_deg=result.summary.snatch_flight_path_deg,
+                      filling_time_s=result.summary.filling_time_s)
     v_error, f_error = _differences(_inflation(result), solution)
     assert v_error < SAME_EQUATIONS_TOLERANCE, f"velocity differs by up to {100 * v_error:.2f} %"
     assert f_error < SAME_EQUATIONS_TOLERANCE, f"force differs by up to {100 * f_error:.2f} % of the peak"
@@ -144,11 +143,11 @@ def test_with_gravity_matches_the_point_mass_equations(model, altitude, velocity
                                     "scripts/g12-a22-static-line.xml"])
 def test_steady_descent_rate(script):
     result = Drop(script).run()
-    fdm_weight = result.summary["weight_lb"] + result.summary["canopy"]["weight_lbs"]
-    c = result.summary["canopy"]
+    fdm_weight = result.summary.weight_lb + result.summary.canopy["weight_lbs"]
+    c = result.summary.canopy
     canopy_drag_area = c["cd"] * np.pi * c["diameter_ft"] ** 2 / 4
     # The payload's own drag (C_D S of the model's aerodynamics) adds to the canopy's.
-    payload_drag_area = {"flat28": 0.8 * 3.14, "g12-a2": 1.05 * 16.0}[result.summary["script"].split("/")[-1][:6]]
+    payload_drag_area = {"flat28": 0.8 * 3.14, "g12-a2": 1.05 * 16.0}[result.summary.script.split("/")[-1][:6]]
     history = result.history
     last = np.flatnonzero(history["phase"] == "descending")[-1]
     rho = SEA_LEVEL_DENSITY * history["sigma"][last]

@@ -22,10 +22,10 @@ def test_there_are_scripts_for_the_nine_test_conditions():
 def test_every_script_runs_to_ground_contact(script):
     result = Drop(script).run()
     s = result.summary
-    assert s["status"] == "ok"
-    assert s["landing_time_s"] > s["snatch_time_s"] + s["filling_time_s"] > s["deploy_time_s"]
-    assert result.history["altitude_ft"][-1] < s["snatch_altitude_ft"]
-    assert 0 < s["peak_force_lbs"] and 0 < s["descent_rate_fps"] < 60
+    assert s.status == "ok"
+    assert s.landing_time_s > s.snatch_time_s + s.filling_time_s > s.deploy_time_s
+    assert result.history["altitude_ft"][-1] < s.snatch_altitude_ft
+    assert 0 < s.peak_force_lbs and 0 < s.descent_rate_fps < 60
 
 
 def _write_script(tmp_path, model, events, altitude=6000.0, velocity=250.0, end=1800):
@@ -49,15 +49,15 @@ def _write_script(tmp_path, model, events, altitude=6000.0, velocity=250.0, end=
 def test_static_line_deploys_at_its_length():
     result = Drop("scripts/g12-a22-static-line.xml").run()
     history = result.history
-    at_deploy = history["time_s"] >= result.summary["deploy_time_s"]
+    at_deploy = history["time_s"] >= result.summary.deploy_time_s
     # Free fall lasts until the load is 15 ft from the aircraft: a fraction of a second.
-    assert 0.2 < result.summary["deploy_time_s"] < 1.5
+    assert 0.2 < result.summary.deploy_time_s < 1.5
     assert history["phase"][at_deploy][0] == "deploying"
 
 
 def test_altitude_deployment():
     result = Drop("scripts/flat28-200lb-altitude-deploy.xml").run()
-    deploy = result.history["time_s"] >= result.summary["deploy_time_s"]
+    deploy = result.history["time_s"] >= result.summary.deploy_time_s
     assert result.history["altitude_ft"][deploy][0] == pytest.approx(1200, abs=5)
 
 
@@ -67,7 +67,7 @@ def test_outputs_written(tmp_path):
     header = paths["history"].read_text().splitlines()[0].split(",")
     assert header == list(HISTORY_COLUMNS)
     summary = json.loads(paths["summary"].read_text())
-    assert summary["peak_force_lbs"] == pytest.approx(result.summary["peak_force_lbs"])
+    assert summary["peak_force_lbs"] == pytest.approx(result.summary.peak_force_lbs)
     assert paths["plot"].stat().st_size > 20000
 
 
@@ -112,7 +112,7 @@ def test_landed_before_snatch(tmp_path):
                            altitude=300.0)
     with pytest.raises(DropError, match="landed before snatch; deploy earlier or release higher") as error:
         Drop(script).run()
-    assert error.value.result.summary["status"] == "landed before snatch"
+    assert error.value.result.summary.status == "landed before snatch"
 
 
 def test_canopy_that_cannot_fill_is_a_result(tmp_path):
@@ -122,7 +122,7 @@ def test_canopy_that_cannot_fill_is_a_result(tmp_path):
     ])
     result = Drop(script).run()
     assert result.status == "does not fill"
-    assert result.summary["snatch_velocity_fps"] > 200 and result.summary["filling_time_s"] is None
+    assert result.summary.snatch_velocity_fps > 200 and result.summary.filling_time_s is None
     assert result.history["phase"][-1] == "deploying"
 
 
@@ -188,6 +188,6 @@ def test_wind_from_jsbsim_atmosphere_drifts_the_load(tmp_path):
         ("wind", "simulation/sim-time-sec ge 0", '<set name="atmosphere/wind-east-fps" value="20"/>'),
         ("deploy", "simulation/sim-time-sec ge 0.5", '<set name="parachute/deploy-cmd" value="1"/>'),
     ], altitude=3000.0)).run()
-    drift = windy.summary["landing_east_ft"] - calm.summary["landing_east_ft"]
+    drift = windy.summary.landing_east_ft - calm.summary.landing_east_ft
     # Under the canopy the load moves with the air: the drift is about wind x time aloft.
-    assert drift == pytest.approx(20.0 * windy.summary["landing_time_s"], rel=0.05)
+    assert drift == pytest.approx(20.0 * windy.summary.landing_time_s, rel=0.05)

@@ -56,16 +56,17 @@ settled (their rate is zero and, as in the paper, the model of the opening
 ends), and only the full canopy's drag acts until ground contact.
 """
 
+import enum
 import math
 import os
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import jsbsim
 import numpy as np
 
-from ..errors import InputError
+from ..errors import DropError, InputError
 from ..opening.closed import solve_opening
 from ..physics.atmosphere import STANDARD_GRAVITY
 from ..physics.canopy import Canopy, apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
@@ -115,24 +116,83 @@ def jsbsim_root():
     return package / "jsbsim_root"
 
 
-class DropError(InputError):
-    """A drop that could not be set up or did not reach snatch; ``result`` has what was simulated."""
+class Status(str, enum.Enum):
+    """How a drop ended; the values are the summary's ``status`` strings."""
 
-    def __init__(self, message, result=None):
-        super().__init__(message)
-        self.result = result
+    OK = "ok"
+    INFLATED = "inflated"
+    DOES_NOT_FILL = "does not fill"
+    LANDED_BEFORE_SNATCH = "landed before snatch"
+    NEVER_DEPLOYED = "deployment never commanded"
+    SCRIPT_ENDED = "script ended before ground contact"
+    TIME_LIMIT = "time limit reached before ground contact"
+    INVALID_CANOPY = "invalid canopy at snatch"
+
+    def __str__(self):
+        return self.value
+
+    @property
+    def is_result(self):
+        """True for the ends that are results (landed, inflated, or cannot fill), not failures."""
+        return self in (Status.OK, Status.DOES_NOT_FILL, Status.INFLATED)
+
+
+@dataclass
+class DropSummary:
+    """What a drop did, in the units of the names; None where it did not happen.
+
+    :meth:`to_dict` gives the summary JSON's keys and values.
+    """
+
+    status: Status
+    script: str
+    solver: str
+    release_time_s: float
+    release_latitude_deg: float
+    release_longitude_deg: float
+    release_altitude_ft: float
+    deploy_time_s: float | None
+    snatch_time_s: float | None
+    snatch_altitude_ft: float | None
+    snatch_velocity_fps: float | None
+    snatch_sigma: float | None
+    snatch_flight_path_deg: float | None
+    filling_time_s: float | None
+    peak_force_lbs: float | None
+    peak_load_factor_g: float | None
+    peak_time_s: float | None
+    descent_rate_fps: float | None
+    landing_time_s: float | None
+    landing_latitude_deg: float | None
+    landing_longitude_deg: float | None
+    landing_north_ft: float | None
+    landing_east_ft: float | None
+    drift_ft: float | None
+    weight_lb: float
+    #: The canopy used: diameter_ft, cd, max_diameter_ratio, porosity, line_length_ft, weight_lbs.
+    canopy: dict
+    #: Why the canopy was invalid at snatch (status INVALID_CANOPY), else None.
+    detail: str | None = field(default=None, repr=False)
+
+    def to_dict(self):
+        """The summary as the JSON object's keys and plain values."""
+        values = asdict(self)
+        values["status"] = self.status.value
+        del values["detail"]
+        return values
 
 
 @dataclass
 class DropResult:
     """A finished (or stopped) drop: its summary and its time history."""
 
-    summary: dict
+    summary: DropSummary
     history: dict = field(repr=False)
 
     @property
     def status(self):
-        return self.summary["status"]
+        """The drop's :class:`Status`."""
+        return self.summary.status
 
 
 class _Recorder:
@@ -191,7 +251,7 @@ class Drop:
     Examples
     --------
     >>> result = Drop("scripts/flat28-200lb-13000ft.xml").run()
-    >>> result.status, round(result.summary["descent_rate_fps"])
+    >>> result.status.value, round(result.summary.descent_rate_fps)
     ('ok', 19)
     """
 
@@ -303,7 +363,7 @@ class _Simulation:
                                                + (fdm["position/from-start-neu-e-ft"] - release_east * elapsed) ** 2
                                                + (fdm["position/h-sl-ft"] - self.release[2]) ** 2)
             if self._landed_or_stopped(coarse=True):
-                return self._finish("landed before snatch" if self.landed else self.stop_reason)
+                return self._finish(Status.LANDED_BEFORE_SNATCH if self.landed else self.stop_reason)
         self.phase = "deploying"
         self.events["deploy_time_s"] = fdm["simulation/sim-time-sec"]
         line_paid_out = 0.0
@@ -311,15 +371,15 @@ class _Simulation:
         while line_paid_out < self.canopy_values["line_length_ft"]:
             line_paid_out += math.sqrt(sum(component**2 for component in self._air_velocity())) * dt
             if self._landed_or_stopped(coarse=False):
-                return self._finish("landed before snatch" if self.landed else self.stop_reason)
+                return self._finish(Status.LANDED_BEFORE_SNATCH if self.landed else self.stop_reason)
         try:
             filling_time = self._snatch(fdm["simulation/sim-time-sec"])
         except InputError as error:
             self._record(0.0)
-            return self._finish(f"invalid canopy at snatch ({error})")
+            return self._finish(Status.INVALID_CANOPY, detail=str(error))
         if filling_time is None:
             self._record(0.0)
-            return self._finish("does not fill")
+            return self._finish(Status.DOES_NOT_FILL)
         return self._inflate(filling_time)
 
     def _inflate(self, filling_time):
@@ -347,12 +407,12 @@ class _Simulation:
                 break
             self._write_schedule(T_next, filling_time)
             if self._landed_or_stopped(coarse=False):
-                return self._finish("ok" if self.landed else self.stop_reason)
+                return self._finish(Status.OK if self.landed else self.stop_reason)
         fdm.set_dt(script_dt)
         self._set_full_canopy()
         if self.stop_after_inflation:
             self._record(self._riser_force())
-            return self._finish("inflated")
+            return self._finish(Status.INFLATED)
         return self._descend()
 
     def _update_wind(self):
@@ -369,16 +429,16 @@ class _Simulation:
         while True:
             self._record(self._riser_force())
             if fdm["simulation/sim-time-sec"] > self.max_time_s:
-                return self._finish("time limit reached before ground contact")
+                return self._finish(Status.TIME_LIMIT)
             for step in range(COARSE_RECORD_EVERY):
                 if self.wind is not None and step % WIND_UPDATE_EVERY == 0:
                     self._update_wind()
                 if weight_on_wheels() >= 0.5:
                     self.phase = "landed"
                     self._record(self._riser_force())
-                    return self._finish("ok")
+                    return self._finish(Status.OK)
                 if not run():
-                    return self._finish("script ended before ground contact")
+                    return self._finish(Status.SCRIPT_ENDED)
 
     def _landed_or_stopped(self, coarse):
         """Record, check for ground contact, and advance one step; True when the drop is over."""
@@ -394,12 +454,11 @@ class _Simulation:
                 self.phase = "landed"
             return True
         if fdm["simulation/sim-time-sec"] > self.max_time_s:
-            self.stop_reason = "time limit reached before ground contact"
+            self.stop_reason = Status.TIME_LIMIT
             return True
         self.step += 1
         if not fdm.run():
-            self.stop_reason = ("deployment never commanded" if self.phase == "freefall"
-                                else "script ended before ground contact")
+            self.stop_reason = Status.NEVER_DEPLOYED if self.phase == "freefall" else Status.SCRIPT_ENDED
             return True
         return False
 
@@ -495,59 +554,59 @@ class _Simulation:
             load_factor_g=force / (self.payload_mass * STANDARD_GRAVITY),
         )
 
-    def _finish(self, status):
+    def _finish(self, status, detail=None):
         history = self.recorder.arrays()
-        summary = self._summary(status, history)
+        summary = self._summary(status, history, detail)
         result = DropResult(summary, history)
-        if status in ("ok", "does not fill", "inflated"):
+        if status.is_result:
             return result
-        advice = _ADVICE.get(status, "check the parachute properties the script sets")
-        raise DropError(f"{self.source}: {status}; {advice}", result)
+        what = f"{status} ({detail})" if detail else str(status)
+        raise DropError(f"{self.source}: {what}; {_ADVICE[status]}", result, status)
 
-    def _summary(self, status, history):
+    def _summary(self, status, history, detail):
         fdm = self.fdm
         lat0, lon0, h0, t0 = self.release
         weight = self.payload_mass * STANDARD_GRAVITY
-        landed = status == "ok"
+        landed = status is Status.OK
         descending = history["phase"] == "descending"
         descent_rate = float(history["v_down_fps"][descending][-1]) if landed and descending.any() else None
-        summary = {
-            "status": status,
-            "script": str(self.source),
-            "solver": self.solver,
-            "release_time_s": t0, "release_latitude_deg": lat0, "release_longitude_deg": lon0,
-            "release_altitude_ft": h0,
-            "deploy_time_s": self.events.get("deploy_time_s"),
-            "snatch_time_s": self.events.get("snatch_time_s"),
-            "snatch_altitude_ft": self.events.get("snatch_altitude_ft"),
-            "snatch_velocity_fps": self.events.get("snatch_velocity_fps"),
-            "snatch_sigma": self.events.get("snatch_sigma"),
-            "snatch_flight_path_deg": self.events.get("snatch_flight_path_deg"),
-            "filling_time_s": self.events.get("filling_time_s"),
-            "peak_force_lbs": self.peak[0] if self.peak[0] > 0 else None,
-            "peak_load_factor_g": self.peak[0] / weight if self.peak[0] > 0 else None,
-            "peak_time_s": None if math.isnan(self.peak[1]) else self.peak[1],
-            "descent_rate_fps": descent_rate,
-            "landing_time_s": fdm["simulation/sim-time-sec"] if landed else None,
-            "landing_latitude_deg": fdm["position/lat-geod-deg"] if landed else None,
-            "landing_longitude_deg": fdm["position/long-gc-deg"] if landed else None,
-            "landing_north_ft": fdm["position/from-start-neu-n-ft"] if landed else None,
-            "landing_east_ft": fdm["position/from-start-neu-e-ft"] if landed else None,
-            "drift_ft": math.hypot(fdm["position/from-start-neu-n-ft"], fdm["position/from-start-neu-e-ft"])
+        return DropSummary(
+            status=status,
+            script=str(self.source),
+            solver=self.solver,
+            release_time_s=t0, release_latitude_deg=lat0, release_longitude_deg=lon0, release_altitude_ft=h0,
+            deploy_time_s=self.events.get("deploy_time_s"),
+            snatch_time_s=self.events.get("snatch_time_s"),
+            snatch_altitude_ft=self.events.get("snatch_altitude_ft"),
+            snatch_velocity_fps=self.events.get("snatch_velocity_fps"),
+            snatch_sigma=self.events.get("snatch_sigma"),
+            snatch_flight_path_deg=self.events.get("snatch_flight_path_deg"),
+            filling_time_s=self.events.get("filling_time_s"),
+            peak_force_lbs=self.peak[0] if self.peak[0] > 0 else None,
+            peak_load_factor_g=self.peak[0] / weight if self.peak[0] > 0 else None,
+            peak_time_s=None if math.isnan(self.peak[1]) else self.peak[1],
+            descent_rate_fps=descent_rate,
+            landing_time_s=fdm["simulation/sim-time-sec"] if landed else None,
+            landing_latitude_deg=fdm["position/lat-geod-deg"] if landed else None,
+            landing_longitude_deg=fdm["position/long-gc-deg"] if landed else None,
+            landing_north_ft=fdm["position/from-start-neu-n-ft"] if landed else None,
+            landing_east_ft=fdm["position/from-start-neu-e-ft"] if landed else None,
+            drift_ft=math.hypot(fdm["position/from-start-neu-n-ft"], fdm["position/from-start-neu-e-ft"])
             if landed else None,
-            "weight_lb": weight,
-            "canopy": {key: self.canopy_values[key] for key in
-                       ("diameter_ft", "cd", "max_diameter_ratio", "porosity", "line_length_ft")},
-        }
-        summary["canopy"]["weight_lbs"] = self.canopy_values["weight_lbs"]
-        return summary
+            weight_lb=weight,
+            canopy={key: self.canopy_values[key] for key in
+                    ("diameter_ft", "cd", "max_diameter_ratio", "porosity", "line_length_ft", "weight_lbs")},
+            detail=detail,
+        )
 
 
+#: What to do about each way a drop can fail.
 _ADVICE = {
-    "deployment never commanded": "add an <event> that sets parachute/deploy-cmd to 1",
-    "landed before snatch": "deploy earlier or release higher",
-    "script ended before ground contact": "raise the script's end time",
-    "time limit reached before ground contact": "check the model's drag and the release altitude",
+    Status.NEVER_DEPLOYED: "add an <event> that sets parachute/deploy-cmd to 1",
+    Status.LANDED_BEFORE_SNATCH: "deploy earlier or release higher",
+    Status.SCRIPT_ENDED: "raise the script's end time",
+    Status.TIME_LIMIT: "check the model's drag and the release altitude",
+    Status.INVALID_CANOPY: "check the parachute properties the script sets",
 }
 
 

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..coupling.drop import Drop, DropError
-from ..errors import InputError
+from ..coupling.drop import Drop, Status
+from ..errors import DropError, InputError
 from .scenario import TURBULENCE
 
 #: WGS84 semi-major axis [ft] and first eccentricity squared.
@@ -116,7 +116,7 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
         for iteration in range(1, max_iterations + 1):
             result = _drop(scenario, *release, Path(scratch) / "drop")
             s = result.summary
-            miss_north, miss_east = local_offset_ft(*dz, s["landing_latitude_deg"], s["landing_longitude_deg"])
+            miss_north, miss_east = local_offset_ft(*dz, s.landing_latitude_deg, s.landing_longitude_deg)
             miss = math.hypot(miss_north, miss_east)
             history.append(miss)
             if miss <= tolerance_ft:
@@ -125,7 +125,7 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
         still = _drop(scenario, *release, Path(scratch) / "still", still_air=True).summary
     along, across = _track_axes(scenario.heading_deg)
     offset_north, offset_east = local_offset_ft(*dz, *release)
-    throw_north, throw_east = still["landing_north_ft"], still["landing_east_ft"]
+    throw_north, throw_east = still.landing_north_ft, still.landing_east_ft
     carp = {
         "status": "ok" if miss <= tolerance_ft else f"did not converge within {tolerance_ft:g} ft "
                                                      f"in {max_iterations} drops (last miss {miss:.1f} ft)",
@@ -136,15 +136,15 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
         "miss_distance_ft": miss,
         "iterations": iteration,
         "miss_history_ft": history,
-        "time_of_fall_s": s["landing_time_s"],
+        "time_of_fall_s": s.landing_time_s,
         "forward_throw_ft": throw_north * along[0] + throw_east * along[1],
-        "drift_ft": math.hypot(s["landing_north_ft"] - throw_north, s["landing_east_ft"] - throw_east),
+        "drift_ft": math.hypot(s.landing_north_ft - throw_north, s.landing_east_ft - throw_east),
         "drop_zone_latitude_deg": dz[0],
         "drop_zone_longitude_deg": dz[1],
     }
     for key in ("snatch_time_s", "snatch_altitude_ft", "snatch_velocity_fps", "snatch_sigma", "filling_time_s",
                 "peak_force_lbs", "peak_load_factor_g", "descent_rate_fps"):
-        carp[key] = s[key]
+        carp[key] = getattr(s, key)
     return carp
 
 
@@ -169,7 +169,7 @@ def run_sample(scenario, carp, seed, index, directory):
     try:
         result = _drop(scenario, *release, directory, inputs, seed=turbulence_seed)
     except DropError as error:
-        row["status"] = error.result.summary["status"] if error.result else str(error)
+        row["status"] = error.status.value if error.status else str(error)
         return row
     except InputError as error:
         row["status"] = str(error)
@@ -178,18 +178,18 @@ def run_sample(scenario, carp, seed, index, directory):
         row["status"] = f"failed: {type(error).__name__}: {error}"
         return row
     s = result.summary
-    if result.status != "ok":
-        row["status"] = result.status
+    if result.status is not Status.OK:
+        row["status"] = result.status.value
         return row
     north, east = local_offset_ft(scenario.dz_latitude_deg, scenario.dz_longitude_deg,
-                                  s["landing_latitude_deg"], s["landing_longitude_deg"])
-    row.update(status="ok", impact_latitude_deg=s["landing_latitude_deg"],
-               impact_longitude_deg=s["landing_longitude_deg"], impact_north_ft=north, impact_east_ft=east,
-               miss_distance_ft=math.hypot(north, east), peak_force_lbs=s["peak_force_lbs"],
-               peak_load_factor_g=s["peak_load_factor_g"], filling_time_s=s["filling_time_s"],
-               time_of_fall_s=s["landing_time_s"], snatch_time_s=s["snatch_time_s"],
-               snatch_altitude_ft=s["snatch_altitude_ft"], snatch_velocity_fps=s["snatch_velocity_fps"],
-               snatch_sigma=s["snatch_sigma"])
+                                  s.landing_latitude_deg, s.landing_longitude_deg)
+    row.update(status="ok", impact_latitude_deg=s.landing_latitude_deg,
+               impact_longitude_deg=s.landing_longitude_deg, impact_north_ft=north, impact_east_ft=east,
+               miss_distance_ft=math.hypot(north, east), peak_force_lbs=s.peak_force_lbs,
+               peak_load_factor_g=s.peak_load_factor_g, filling_time_s=s.filling_time_s,
+               time_of_fall_s=s.landing_time_s, snatch_time_s=s.snatch_time_s,
+               snatch_altitude_ft=s.snatch_altitude_ft, snatch_velocity_fps=s.snatch_velocity_fps,
+               snatch_sigma=s.snatch_sigma)
     return row
 
 

@@ -68,7 +68,7 @@ def write_outputs(result, directory, plot=True):
             writer.writerow(columns)
             for row in zip(*(result.history[c] for c in columns)):
                 writer.writerow([f"{v:.9g}" if isinstance(v, float) else v for v in row])
-        paths["summary"].write_text(json.dumps(json_ready(result.summary), indent=2) + "\n")
+        paths["summary"].write_text(json.dumps(json_ready(result.summary.to_dict()), indent=2) + "\n")
         if plot and len(result.history["time_s"]):
             from .plots import plot_drop
 
@@ -81,4 +81,4 @@ def write_outputs(result, directory, plot=True):
 
 def summary_json(result):
     """The summary as one JSON object (no NaN)."""
-    return json.dumps(json_ready(result.summary), indent=2)
+    return json.dumps(json_ready(result.summary.to_dict()), indent=2)

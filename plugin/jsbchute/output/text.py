@@ -89,22 +89,22 @@ def _value(value, fmt, unit=""):
 def drop_summary(summary):
     """Readable multi-line summary of a drop."""
     s = summary
-    canopy = s["canopy"]
+    canopy = s.canopy
     lines = [
-        f"Drop: {s['script']} ({s['solver']} opening model) - status: {s['status']}",
-        (f"  payload {s['weight_lb']:.0f} lb; canopy D_o {canopy['diameter_ft']:.1f} ft, C_D {canopy['cd']:.2f}, "
+        f"Drop: {s.script} ({s.solver} opening model) - status: {s.status}",
+        (f"  payload {s.weight_lb:.0f} lb; canopy D_o {canopy['diameter_ft']:.1f} ft, C_D {canopy['cd']:.2f}, "
         f"D_pmax/D_o {canopy['max_diameter_ratio']:.2f}, L_s {canopy['line_length_ft']:.1f} ft, "
         f"porosity {canopy['porosity']:.4f}"),
-        f"  release       t = {s['release_time_s']:.2f} s at {s['release_altitude_ft']:.0f} ft",
-        f"  deployment    t = {_value(s['deploy_time_s'], '.2f', 's')}",
-        (f"  snatch        t = {_value(s['snatch_time_s'], '.2f', 's')}, altitude "
-        f"{_value(s['snatch_altitude_ft'], '.0f', 'ft')}, velocity {_value(s['snatch_velocity_fps'], '.1f', 'ft/s')}, "
-        f"sigma {_value(s['snatch_sigma'], '.4f')}"),
-        f"  filling time  {_value(s['filling_time_s'], '.3f', 's')}",
-        (f"  peak force    {_value(s['peak_force_lbs'], '.0f', 'lb')} = {_value(s['peak_load_factor_g'], '.1f', 'g')} "
-        f"at t = {_value(s['peak_time_s'], '.3f', 's')}"),
-        f"  descent rate  {_value(s['descent_rate_fps'], '.1f', 'ft/s')} at ground contact",
-        (f"  landing       t = {_value(s['landing_time_s'], '.1f', 's')}, {_value(s['landing_north_ft'], '.0f', 'ft')} "
-        f"north and {_value(s['landing_east_ft'], '.0f', 'ft')} east of release (drift {_value(s['drift_ft'], '.0f', 'ft')})"),
+        f"  release       t = {s.release_time_s:.2f} s at {s.release_altitude_ft:.0f} ft",
+        f"  deployment    t = {_value(s.deploy_time_s, '.2f', 's')}",
+        (f"  snatch        t = {_value(s.snatch_time_s, '.2f', 's')}, altitude "
+        f"{_value(s.snatch_altitude_ft, '.0f', 'ft')}, velocity {_value(s.snatch_velocity_fps, '.1f', 'ft/s')}, "
+        f"sigma {_value(s.snatch_sigma, '.4f')}"),
+        f"  filling time  {_value(s.filling_time_s, '.3f', 's')}",
+        (f"  peak force    {_value(s.peak_force_lbs, '.0f', 'lb')} = {_value(s.peak_load_factor_g, '.1f', 'g')} "
+        f"at t = {_value(s.peak_time_s, '.3f', 's')}"),
+        f"  descent rate  {_value(s.descent_rate_fps, '.1f', 'ft/s')} at ground contact",
+        (f"  landing       t = {_value(s.landing_time_s, '.1f', 's')}, {_value(s.landing_north_ft, '.0f', 'ft')} "
+        f"north and {_value(s.landing_east_ft, '.0f', 'ft')} east of release (drift {_value(s.drift_ft, '.0f', 'ft')})"),
     ]
     return "\n".join(lines)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import DropError, InputError
 from ..opening.baselines import instant_opening, ramped_opening
 from ..opening.closed import solve_opening
 from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB
@@ -103,7 +103,7 @@ def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=N
     ground) and the velocity, deploys at release and opens with the closed form's
     t_f and Table IV porosity; the points are plotted at the drop's own snatch velocity.
     """
-    from ..coupling.drop import Drop, DropError
+    from ..coupling.drop import Drop, Status
 
     points = {}
     porosity_at = {w: TableIVPorosity(w) for w in weights}
@@ -123,18 +123,18 @@ def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=N
                                                    properties={"parachute/porosity": porosity}
                                                    ).run(stop_after_inflation=True)
                         s = result.summary
-                        row.update(sigma=s["snatch_sigma"], velocity_fps=s["snatch_velocity_fps"],
-                                   snatch_altitude_ft=s["snatch_altitude_ft"],
-                                   peak_force_lbs=s["peak_force_lbs"] if s["filling_time_s"] else "",
-                                   filling_time_s=s["filling_time_s"] or "",
-                                   peak_time_s=s["peak_time_s"] - s["snatch_time_s"] if s["filling_time_s"] else "",
-                                   status="ok" if result.status == "inflated" else result.status)
-                        if s["filling_time_s"]:
-                            speeds.append(s["snatch_velocity_fps"])
-                            forces.append(s["peak_force_lbs"])
-                            times.append(s["filling_time_s"])
+                        row.update(sigma=s.snatch_sigma, velocity_fps=s.snatch_velocity_fps,
+                                   snatch_altitude_ft=s.snatch_altitude_ft,
+                                   peak_force_lbs=s.peak_force_lbs if s.filling_time_s else "",
+                                   filling_time_s=s.filling_time_s or "",
+                                   peak_time_s=s.peak_time_s - s.snatch_time_s if s.filling_time_s else "",
+                                   status="ok" if result.status is Status.INFLATED else result.status.value)
+                        if s.filling_time_s:
+                            speeds.append(s.snatch_velocity_fps)
+                            forces.append(s.peak_force_lbs)
+                            times.append(s.filling_time_s)
                     except DropError as error:
-                        row.update(velocity_fps=float(v), status=str(error).split(": ", 1)[-1])
+                        row.update(velocity_fps=float(v), status=error.status.value if error.status else str(error))
                     writer.write(row)
                     if progress:
                         progress.update(1)
