@@ -18,7 +18,7 @@ from pathlib import Path
 
 import jsbsim
 from jsbchute import Drop
-from jsbchute.coupling.drop import jsbsim_root
+from jsbchute.coupling.scripts import jsbsim_root
 
 SCRIPT = "scripts/flat28-200lb-6000ft.xml"
 

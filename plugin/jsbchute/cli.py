@@ -138,7 +138,8 @@ def _drop_parser(subparsers):
 
 
 def _run_drop(args):
-    from .coupling.drop import Drop, jsbsim_root
+    from .coupling.drop import Drop
+    from .coupling.scripts import jsbsim_root, list_models
     from .errors import DropError
     from .output.tables import summary_json, write_outputs
     from .output.text import drop_summary
@@ -152,9 +153,10 @@ def _run_drop(args):
             raise InputError(f"--model needs {' and '.join(missing)}")
         name = f"{args.model}-{args.altitude}-{args.velocity}".replace(" ", "")
         output = Path(args.output or Path("jsbchute-output") / name)
-        if not (jsbsim_root() / "aircraft" / args.model).is_dir():
-            known = sorted(p.name for p in (jsbsim_root() / "aircraft").iterdir() if p.is_dir())
-            raise InputError(f"model {args.model!r} does not exist; models: {', '.join(known)}")
+        known = list_models()
+        if args.model not in known:
+            raise InputError(f"model {args.model!r} does not exist under {jsbsim_root() / 'aircraft'}; "
+                             f"models: {', '.join(known)}")
         drop = Drop.from_options(
             args.model, to_default_unit(args.altitude, "length", "altitude"),
             to_default_unit(args.velocity, "velocity", "velocity"), args.heading, args.deploy_delay,

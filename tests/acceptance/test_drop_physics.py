@@ -12,7 +12,7 @@
 import numpy as np
 import pytest
 from jsbchute import Canopy, Drop, DropError, solve_opening
-from jsbchute.coupling.drop import release_initialization
+from jsbchute.coupling.scripts import release_initialization
 from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY
 
 #: JSBSim against the opening model with the same mass terms and t_f (measured:

@@ -6,7 +6,8 @@ from pathlib import Path
 import pytest
 from jsbchute import Drop, DropError, write_outputs
 from jsbchute.cli import main
-from jsbchute.coupling.drop import HISTORY_COLUMNS, drop_script, jsbsim_root, release_initialization
+from jsbchute.coupling.drop import HISTORY_COLUMNS
+from jsbchute.coupling.scripts import drop_script, jsbsim_root, release_initialization
 
 SCRIPTS = sorted((jsbsim_root() / "scripts").glob("*.xml"))
 

@@ -70,22 +70,16 @@ from ..errors import DropError, InputError
 from ..opening.closed import solve_opening
 from ..physics.atmosphere import STANDARD_GRAVITY
 from ..physics.canopy import Canopy, apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
-
-#: Canopy properties every parachute model must declare.
-CANOPY_PROPERTIES = {
-    "diameter_ft": "parachute/diameter-ft",
-    "cd": "parachute/cd",
-    "max_diameter_ratio": "parachute/max-diameter-ratio",
-    "line_length_ft": "parachute/line-length-ft",
-    "porosity": "parachute/porosity",
-    "weight_lbs": "parachute/weight-lbs",
-}
-DEPLOY_COMMAND = "parachute/deploy-cmd"
-AIRCRAFT_DISTANCE = "parachute/aircraft-distance-ft"
-DRAG_AREA = "parachute/drag-area-ft2"
-AIR_MASS = "parachute/air-mass-slugs"
-AIR_MASS_RATE = "parachute/air-mass-rate-slugs_sec"
-NORMAL_FORCE = "external_reactions/parachute-normal"
+from .contract import (
+    AIR_MASS,
+    AIR_MASS_RATE,
+    AIRCRAFT_DISTANCE,
+    DEPLOY_COMMAND,
+    DRAG_AREA,
+    NORMAL_FORCE,
+    read_canopy,
+)
+from .scripts import drop_script, jsbsim_root, release_initialization
 
 #: Columns of a drop's time history.
 HISTORY_COLUMNS = (
@@ -101,19 +95,6 @@ WIND_UPDATE_EVERY = 12
 #: JSBSim steps per run-script step from snatch until T = FINE_STEPS_UNTIL_T.
 INFLATION_SUBSTEPS = 16
 FINE_STEPS_UNTIL_T = 0.02
-
-
-def jsbsim_root():
-    """The JSBSim root directory holding ``aircraft/``, ``systems/`` and ``scripts/``.
-
-    In a source checkout it is the repository root; an installed package
-    carries a copy in ``jsbchute/jsbsim_root``.
-    """
-    package = Path(__file__).resolve().parents[1]
-    source = package.parents[1]
-    if (source / "aircraft").is_dir() and (source / "scripts").is_dir():
-        return source
-    return package / "jsbsim_root"
 
 
 class Status(str, enum.Enum):
@@ -207,20 +188,6 @@ class _Recorder:
 
     def arrays(self):
         return {name: np.asarray(values) for name, values in self.rows.items()}
-
-
-def _read_canopy(fdm, source):
-    missing = [name for name in CANOPY_PROPERTIES.values() if not fdm.get_property_manager().hasNode(name)]
-    for name in (DEPLOY_COMMAND, AIRCRAFT_DISTANCE, DRAG_AREA, AIR_MASS, AIR_MASS_RATE, NORMAL_FORCE + "/x"):
-        if not fdm.get_property_manager().hasNode(name):
-            missing.append(name)
-    if missing:
-        raise DropError(
-            f"{source}: the model lacks the parachute propert{'y' if len(missing) == 1 else 'ies'} "
-            f"{', '.join(missing)}; include systems/parachute-flat28.xml (or a copy with your canopy's figures) "
-            "and the external reactions of systems/parachute-reactions.xml"
-        )
-    return {key: fdm[name] for key, name in CANOPY_PROPERTIES.items()}
 
 
 class Drop:
@@ -319,7 +286,7 @@ class Drop:
         lands before snatch.
         """
         fdm = self._load()
-        canopy_values = _read_canopy(fdm, self.script)
+        canopy_values = read_canopy(fdm, self.script)
         simulation = _Simulation(fdm, canopy_values, self.solver, self.script, self.wind)
         return simulation.run(max_time_s, stop_after_inflation)
 
@@ -474,7 +441,7 @@ class _Simulation:
     def _snatch(self, time):
         fdm = self.fdm
         # Script events may have changed the canopy since the model was loaded.
-        self._set_canopy(_read_canopy(fdm, self.source))
+        self._set_canopy(read_canopy(fdm, self.source))
         air = self._air_velocity()
         speed = math.sqrt(air[0] ** 2 + air[1] ** 2 + air[2] ** 2)
         sigma = fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"]
@@ -608,51 +575,3 @@ _ADVICE = {
     Status.TIME_LIMIT: "check the model's drag and the release altitude",
     Status.INVALID_CANOPY: "check the parachute properties the script sets",
 }
-
-
-def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0,
-                           ground_elevation_ft=0.0):
-    """A JSBSim initialization file: level release at the given altitude (above sea level), speed and heading."""
-    return f"""<?xml version="1.0"?>
-<initialize name="release">
-  <ubody unit="FT/SEC">{velocity_fps:.10g}</ubody>
-  <latitude unit="DEG" type="geod">{latitude_deg:.12g}</latitude>
-  <longitude unit="DEG">{longitude_deg:.12g}</longitude>
-  <psi unit="DEG">{heading_deg:.10g}</psi>
-  <elevation unit="FT">{ground_elevation_ft:.10g}</elevation>
-  <altitudeMSL unit="FT">{altitude_ft:.10g}</altitudeMSL>
-</initialize>
-"""
-
-
-def drop_script(model, initialization, deploy_delay_s, properties=None, static_line_ft=None):
-    """A JSBSim run script: release at t = 0 (setting ``properties``), then deployment.
-
-    Deployment comes ``deploy_delay_s`` after release, or that long after the
-    static line of ``static_line_ft`` is stretched.
-    """
-    settings = "".join(f'\n      <set name="{name}" value="{value:.10g}"/>' for name, value in (properties or {}).items())
-    at_release = f"""
-    <event name="release settings">
-      <condition>simulation/sim-time-sec ge 0</condition>{settings}
-    </event>""" if settings else ""
-    if static_line_ft is None:
-        deploy = f"""
-    <event name="deploy">
-      <condition>simulation/sim-time-sec ge {deploy_delay_s:.6g}</condition>
-      <set name="parachute/deploy-cmd" value="1"/>
-    </event>"""
-    else:
-        deploy = f"""
-    <event name="static line stretched">
-      <condition>{AIRCRAFT_DISTANCE} ge {static_line_ft:.6g}</condition>
-      <delay>{deploy_delay_s:.6g}</delay>
-      <set name="parachute/deploy-cmd" value="1"/>
-    </event>"""
-    return f"""<?xml version="1.0"?>
-<runscript name="jsbchute drop of {model}">
-  <use aircraft="{model}" initialize="{Path(initialization).resolve()}"/>
-  <run start="0.0" end="3600" dt="0.00833333">{at_release}{deploy}
-  </run>
-</runscript>
-"""

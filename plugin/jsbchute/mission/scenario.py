@@ -267,10 +267,10 @@ def parse_scenario(data, path="<scenario>"):
     static_line = (_in_range("deployment.static_line_ft", deployment["static_line_ft"], 0.0, 500.0, "ft")
                    if "static_line_ft" in deployment else None)
     delay = _in_range("deployment.delay_s", deployment["delay_s"], 0.0, 600.0, "s") if "delay_s" in deployment else None
-    from ..coupling.drop import jsbsim_root
+    from ..coupling.scripts import list_models
 
     model = load["model"]
-    models = sorted(p.name for p in (jsbsim_root() / "aircraft").iterdir() if p.is_dir())
+    models = list_models()
     if model not in models:
         raise InputError(f"load.model = {model!r} is not a model under aircraft/; accepted: {', '.join(models)}")
     wind_table = data.get("wind", {})

@@ -1,0 +1,85 @@
+"""The JSBSim root, and the initialization and run-script files jsbchute writes."""
+
+from pathlib import Path
+
+from .contract import AIRCRAFT_DISTANCE, DEPLOY_COMMAND
+
+
+def jsbsim_root():
+    """The JSBSim root directory holding ``aircraft/``, ``systems/`` and ``scripts/``.
+
+    In a source checkout it is the repository root; an installed package
+    carries a copy in ``jsbchute/jsbsim_root``.
+    """
+    package = Path(__file__).resolve().parents[1]
+    source = package.parents[1]
+    if (source / "aircraft").is_dir() and (source / "scripts").is_dir():
+        return source
+    return package / "jsbsim_root"
+
+
+def list_models(root=None):
+    """Names of the models under ``root``/aircraft: the folders NAME that hold NAME.xml.
+
+    Parameters
+    ----------
+    root : Path, optional
+        A JSBSim root; defaults to :func:`jsbsim_root`.
+
+    Returns
+    -------
+    list of str
+        Sorted model names.
+    """
+    aircraft = Path(root or jsbsim_root()) / "aircraft"
+    if not aircraft.is_dir():
+        return []
+    return sorted(p.name for p in aircraft.iterdir() if (p / f"{p.name}.xml").is_file())
+
+
+def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0,
+                           ground_elevation_ft=0.0):
+    """A JSBSim initialization file: level release at the given altitude (above sea level), speed and heading."""
+    return f"""<?xml version="1.0"?>
+<initialize name="release">
+  <ubody unit="FT/SEC">{velocity_fps:.10g}</ubody>
+  <latitude unit="DEG" type="geod">{latitude_deg:.12g}</latitude>
+  <longitude unit="DEG">{longitude_deg:.12g}</longitude>
+  <psi unit="DEG">{heading_deg:.10g}</psi>
+  <elevation unit="FT">{ground_elevation_ft:.10g}</elevation>
+  <altitudeMSL unit="FT">{altitude_ft:.10g}</altitudeMSL>
+</initialize>
+"""
+
+
+def drop_script(model, initialization, deploy_delay_s, properties=None, static_line_ft=None):
+    """A JSBSim run script: release at t = 0 (setting ``properties``), then deployment.
+
+    Deployment comes ``deploy_delay_s`` after release, or that long after the
+    static line of ``static_line_ft`` is stretched.
+    """
+    settings = "".join(f'\n      <set name="{name}" value="{value:.10g}"/>' for name, value in (properties or {}).items())
+    at_release = f"""
+    <event name="release settings">
+      <condition>simulation/sim-time-sec ge 0</condition>{settings}
+    </event>""" if settings else ""
+    if static_line_ft is None:
+        deploy = f"""
+    <event name="deploy">
+      <condition>simulation/sim-time-sec ge {deploy_delay_s:.6g}</condition>
+      <set name="{DEPLOY_COMMAND}" value="1"/>
+    </event>"""
+    else:
+        deploy = f"""
+    <event name="static line stretched">
+      <condition>{AIRCRAFT_DISTANCE} ge {static_line_ft:.6g}</condition>
+      <delay>{deploy_delay_s:.6g}</delay>
+      <set name="{DEPLOY_COMMAND}" value="1"/>
+    </event>"""
+    return f"""<?xml version="1.0"?>
+<runscript name="jsbchute drop of {model}">
+  <use aircraft="{model}" initialize="{Path(initialization).resolve()}"/>
+  <run start="0.0" end="3600" dt="0.00833333">{at_release}{deploy}
+  </run>
+</runscript>
+"""
