@@ -2,16 +2,14 @@
 
 from .coupling.drop import Drop, DropResult, DropSummary, Status
 from .errors import DropError, InputError
+from .opening import MODELS, OpeningHistory, OpeningSolution, get_model, solve_opening
 from .opening.closed import (
-    OpeningHistory,
-    OpeningSolution,
     drag_parameter,
     filling_distance,
     filling_time,
     filling_time_from_distance,
     mass_parameter,
     opening_force,
-    solve_opening,
     velocity_ratio,
 )
 from .output.tables import write_outputs
@@ -20,6 +18,7 @@ from .physics.canopy import Canopy
 from .physics.porosity import TableIVPorosity, TableVPorosity
 
 __all__ = [
+    "MODELS",
     "Canopy",
     "Drop",
     "DropError",
@@ -36,6 +35,7 @@ __all__ = [
     "filling_distance",
     "filling_time",
     "filling_time_from_distance",
+    "get_model",
     "mass_parameter",
     "opening_force",
     "solve_opening",

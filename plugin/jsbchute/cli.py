@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from .errors import InputError
-from .opening.closed import SOLVERS, solve_opening
+from .opening import THEORIES, solve_opening
 from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
 from .physics.porosity import POROSITY_TABLES, porosity_table
 from .units import to_default_unit
@@ -43,7 +43,7 @@ def _opening_parser(subparsers):
     parser.add_argument("--max-diameter-ratio", type=float, default=HEMISPHERE_DIAMETER_RATIO,
                         help="D_pmax/D_o (default 2/pi = 0.637, the theory's hemisphere)")
     parser.add_argument("--line-length", help="suspension-line length L_s (ft, or with a unit; default D_o)")
-    parser.add_argument("--solver", choices=SOLVERS, default="closed",
+    parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="closed: the paper's eqns 10-13 (default); numerical: eqns 1 and 3 integrated")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
     parser.add_argument("--cases", help="CSV of cases to solve as a batch (see the README for its columns)")
@@ -105,7 +105,7 @@ def _tables_parser(subparsers):
         description="The calculated rows of Tables I (200 lb) and II (440 lb) of the paper beside this "
         "project's values for the same inputs, with the differences in percent.",
     )
-    parser.add_argument("--solver", choices=SOLVERS, default="closed", help="solver to compare (default closed)")
+    parser.add_argument("--solver", choices=THEORIES, default="closed", help="solver to compare (default closed)")
     parser.set_defaults(run=_run_tables)
 
 
@@ -129,7 +129,7 @@ def _drop_parser(subparsers):
     parser.add_argument("--velocity", help="release airspeed (ft/s, or with a unit)")
     parser.add_argument("--heading", type=float, default=0.0, help="release heading [deg] (default 0, north)")
     parser.add_argument("--deploy-delay", type=float, default=1.0, help="deployment after release [s] (default 1)")
-    parser.add_argument("--solver", choices=SOLVERS, default="closed",
+    parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="opening model for the filling time at snatch (default closed)")
     parser.add_argument("--output", help="folder for the outputs (default ./jsbchute-output/NAME)")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON object")

@@ -99,5 +99,5 @@ def test_bad_numerical_options(option, value, test_canopy):
 
 
 def test_numerical_options_refused_by_closed(test_canopy):
-    with pytest.raises(InputError, match="numerical solver only"):
+    with pytest.raises(InputError, match="do not apply to the closed model"):
         solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, gravity=True)

@@ -179,7 +179,7 @@ def test_filling_time_rises_with_drag_coefficient_and_volume():
     ({"altitude_ft": 150000}, "altitude_ft = 150000 ft is outside the accepted range [-5000, 100000] ft"),
     ({"altitude_ft": None, "sigma": 2.0}, "sigma = 2 is outside the accepted range [0.0139, 1.1548]"),
     ({"weight_lb": [200, np.nan]}, "weight_lb = nan lb is outside"),
-    ({"solver": "euler"}, "solver = 'euler' is not known; accepted: closed, numerical"),
+    ({"solver": "euler"}, "solver = 'euler' is not known; accepted: closed, numerical, instant, ramp"),
 ])
 def test_bad_input_names_parameter_value_and_range(kwargs, message, test_canopy):
     arguments = {"weight_lb": 200, "velocity_fps": 250, "canopy": test_canopy, "porosity": 0.05, "altitude_ft": 13000}

@@ -67,7 +67,7 @@ import jsbsim
 import numpy as np
 
 from ..errors import DropError, InputError
-from ..opening.closed import solve_opening
+from ..opening import solve_opening
 from ..physics.atmosphere import STANDARD_GRAVITY
 from ..physics.canopy import Canopy, apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
 from .contract import (

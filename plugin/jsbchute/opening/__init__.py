@@ -1,38 +1,146 @@
 """Opening models behind one interface, and a registry of them by name.
 
-Every model solves an opening at given snatch conditions and gives its
-inflation schedule (:class:`~jsbchute.opening.schedule.InflationSchedule`):
-the drop, the studies and the command line ask the model by name
-(:func:`get_model`) and never re-derive either.
+Every model (:class:`~jsbchute.opening.model.OpeningModel`) solves openings at
+given snatch conditions and gives its inflation schedule
+(:class:`~jsbchute.opening.schedule.InflationSchedule`): the drop, the studies
+and the command line ask a model by name (:func:`get_model`) and never
+re-derive either.
+
+* ``closed``: the paper's eqns 10-13 with its curve fits (:mod:`.closed`);
+* ``numerical``: eqns 1 and 3 integrated directly (:mod:`.numerical`);
+* ``instant`` and ``ramp``: the openings other trajectory tools use, without
+  air mass (:mod:`.baselines`).
 """
 
-from .closed import solve_opening
+import numpy as np
+
+from ..errors import InputError
+from ..physics.atmosphere import SEA_LEVEL_DENSITY
+from .baselines import InstantModel, RampModel
+from .closed import ClosedModel, drag_parameter, filling_distance, mass_parameter
+from .model import OpeningConditions, OpeningModel
+from .numerical import NumericalModel
+from .results import OpeningHistory, OpeningSolution
 from .schedule import InflationSchedule
 
+#: The opening models by name.
+MODELS = {model.name: model for model in (ClosedModel(), NumericalModel(), InstantModel(), RampModel())}
 
-class _Model:
-    def __init__(self, name, description):
-        self.name = name
-        self.description = description
-
-    def schedule(self, canopy, filling_time_s):
-        """The inflation schedule of ``canopy`` opening in ``filling_time_s``."""
-        return InflationSchedule(canopy.drag_area_ft2, canopy.diameter_ft, filling_time_s)
-
-
-MODELS = {
-    "closed": _Model("closed", "the paper's eqns 10-13 with its curve fits"),
-    "numerical": _Model("numerical", "eqns 1 and 3 integrated directly"),
-}
+#: The models that predict the filling time from the canopy (the theories), by name.
+THEORIES = tuple(name for name, model in MODELS.items() if model.predicts_filling_time)
 
 
 def get_model(name):
-    """The opening model registered as ``name``."""
-    from ..errors import InputError
+    """The opening model registered as ``name``.
 
+    Parameters
+    ----------
+    name : str
+        A key of :data:`MODELS`.
+
+    Returns
+    -------
+    OpeningModel
+
+    Examples
+    --------
+    >>> get_model("closed")
+    <opening model 'closed': the paper's eqns 10-13 with its curve fits (default)>
+    """
     if name not in MODELS:
-        raise InputError(f"opening model {name!r} is not known; accepted: {', '.join(MODELS)}")
+        raise InputError(f"solver = {name!r} is not known; accepted: {', '.join(MODELS)}")
     return MODELS[name]
 
 
-__all__ = ["MODELS", "InflationSchedule", "get_model", "solve_opening"]
+def solve_opening(weight_lb, velocity_fps, canopy, porosity, *, sigma=None, altitude_ft=None, solver="closed",
+                  **options):
+    """Filling time and opening force of a parachute, for one or many cases.
+
+    Parameters
+    ----------
+    weight_lb : array_like
+        Suspended weight W [lb], > 0.
+    velocity_fps : array_like
+        Snatch velocity v_s [ft/s], > 0.
+    canopy : Canopy
+        Nominal diameter, C_D, D_pmax/D_o and line length (may hold arrays).
+    porosity : array_like or callable
+        Effective porosity c [-] in [0, 1/2.2), or ``c(sigma, velocity_fps)``
+        such as :class:`~jsbchute.physics.porosity.TableIVPorosity`; evaluated
+        at the snatch conditions.
+    sigma : array_like, optional
+        Density ratio [-]. Give this or ``altitude_ft``.
+    altitude_ft : array_like, optional
+        Altitude [ft], -5,000 to 100,000, converted with the 1976 standard
+        atmosphere.
+    solver : str
+        The opening model, a key of :data:`MODELS`: ``"closed"`` (the paper's
+        eqns 10-13 with its curve fits, to the letter), ``"numerical"`` (eqns
+        1 and 3 integrated directly, see
+        :meth:`~jsbchute.opening.numerical.NumericalModel.solve`), or the
+        baselines ``"instant"`` and ``"ramp"``.
+    **options
+        The model's options (its ``options`` attribute lists them).
+
+    Returns
+    -------
+    OpeningSolution
+
+    Examples
+    --------
+    Table I, 200 lb at 13,000 ft and 300 fps (paper: 0.611 s and 4,600 lb):
+
+    >>> from jsbchute import Canopy
+    >>> canopy = Canopy(28.0, cd=0.75, max_diameter_ratio=0.70)
+    >>> s = solve_opening(200, 300, canopy, 0.050, altitude_ft=13000)
+    >>> round(float(s.filling_time_s), 3), round(float(s.peak_force_lbs), -1)
+    (0.61, 4600.0)
+
+    Inputs broadcast, here over three velocities of Table II at 21,000 ft
+    (paper: 7,930, 10,870 and 14,090 lb):
+
+    >>> s = solve_opening(440, [300, 350, 400], canopy, 0.048, altitude_ft=21000)
+    >>> s.peak_force_lbs.round(-1)
+    array([ 7940., 10800., 14110.])
+    """
+    model = get_model(solver)
+    model.check_options(options)
+    conditions = OpeningConditions.from_inputs(weight_lb, velocity_fps, canopy, porosity, sigma, altitude_ft)
+    solved = model.solve(conditions, **options)
+    c, shape = conditions, conditions.shape
+    t_f = solved["filling_time_s"]
+    drag_area = c.canopy.drag_area_ft2
+    dynamic_pressure = 0.5 * SEA_LEVEL_DENSITY * c.sigma * c.velocity_fps**2
+    results = {
+        "fills": np.isfinite(t_f),
+        "filling_time_s": t_f,
+        "A": mass_parameter(c.weight_lb, c.sigma, c.canopy.diameter_ft),
+        "B": drag_parameter(t_f, drag_area, c.canopy.diameter_ft),
+        "peak_force_lbs": solved["peak_force_lbs"],
+        "peak_time_s": solved["peak_time_s"],
+        "opening_force_coefficient": solved["peak_force_lbs"] / (dynamic_pressure * drag_area),
+        "filling_distance_ft": filling_distance(c.velocity_fps, t_f),
+        "weight_lb": c.weight_lb,
+        "velocity_fps": c.velocity_fps,
+        "sigma": c.sigma,
+        "porosity": c.porosity,
+    }
+    nodes = solved.get("nodes")
+    if nodes is not None:
+        nodes = OpeningHistory(**{key: value if key == "T" else value.reshape(shape + (-1,))
+                                  for key, value in vars(nodes).items()})
+    return OpeningSolution(solver=model.name, canopy=canopy, model=model, nodes=nodes,
+                           **{key: value.reshape(shape) for key, value in results.items()})
+
+
+__all__ = [
+    "MODELS",
+    "THEORIES",
+    "InflationSchedule",
+    "OpeningConditions",
+    "OpeningHistory",
+    "OpeningModel",
+    "OpeningSolution",
+    "get_model",
+    "solve_opening",
+]

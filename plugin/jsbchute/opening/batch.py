@@ -9,7 +9,8 @@ from ..output.tables import RowWriter
 from ..physics.atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT, density_ratio
 from ..physics.canopy import CD_LIMIT, DIAMETER_LIMIT, DIAMETER_RATIO_LIMIT, LINE_LENGTH_LIMIT, Canopy
 from ..physics.porosity import POROSITY_LIMIT
-from .closed import VELOCITY_LIMIT, WEIGHT_LIMIT, solve_opening
+from . import solve_opening
+from .model import VELOCITY_LIMIT, WEIGHT_LIMIT
 
 REQUIRED_COLUMNS = ("weight_lb", "altitude_ft", "velocity_fps", "diameter_ft", "cd", "porosity", "max_diameter_ratio")
 OPTIONAL_COLUMNS = ("line_length_ft", "sigma")

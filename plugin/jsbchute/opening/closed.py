@@ -1,9 +1,7 @@
-"""Parachute opening: filling time and opening-force history (Heinrich 1972).
+"""The closed solution of the opening (Heinrich 1972, sections 5-7, eqns 10-14).
 
-The closed solution of sections 5-7 (eqns 10-14) as plain vectorised
-functions, and :func:`solve_opening`, which solves whole batches of cases with
-either this closed solution or the direct integration of eqns 1 and 3 in
-:mod:`jsbchute.numerical`.
+The equations as plain vectorised functions, and :class:`ClosedModel`, the
+``closed`` model of the registry (:func:`jsbchute.opening.solve_opening`).
 
 All quantities are in the paper's units: lb (force), ft, s, slug.
 
@@ -30,14 +28,12 @@ References
    The Aeronautical Journal, vol. 76, no. 744, pp. 723-731, December 1972.
 """
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
-from ..errors import InputError, Limit, check_range
-from ..physics import porosity as porosity_module
-from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY, check_density_ratio, density_ratio
-from ..physics.canopy import Canopy
+from ..errors import Limit
+from ..physics.atmosphere import STANDARD_GRAVITY
+from .model import VELOCITY_LIMIT, OpeningConditions, OpeningModel
+from .results import OpeningHistory
 
 #: Eqn 10: payload mass on the scale rho D_o^3 / 118.9, 118.9 / rho_0 [ft^3/slug].
 MASS_CONSTANT = 5.0e4
@@ -46,10 +42,6 @@ ADDED_MASS_CONSTANT = 11.25
 #: Eqn 10: drag term on the same scale [-].
 DRAG_CONSTANT = 120.0
 
-SOLVERS = ("closed", "numerical")
-
-WEIGHT_LIMIT = Limit(0.0, np.inf, "lb", low_inclusive=False)
-VELOCITY_LIMIT = Limit(0.0, np.inf, "ft/s", low_inclusive=False)
 DISTANCE_LIMIT = Limit(0.0, np.inf, "ft", low_inclusive=False)
 
 # Gauss-Legendre nodes for eqn 12 in u = T^(1/3): the integrand is then smooth
@@ -201,11 +193,13 @@ def filling_time(weight_lb, velocity_fps, sigma, porosity, canopy):
     --------
     Table II, 440 lb at 13,000 ft and 250 fps, c = 0.051 (paper: 0.462 s):
 
+    >>> from jsbchute import Canopy
     >>> c = Canopy(28.0, cd=0.75, max_diameter_ratio=0.70)
     >>> round(float(filling_time(440, 250, 0.6715, 0.051, c)), 3)
     0.462
     """
-    return solve_opening(weight_lb, velocity_fps, canopy, porosity, sigma=sigma).filling_time_s
+    conditions = OpeningConditions.from_inputs(weight_lb, velocity_fps, canopy, porosity, sigma=sigma)
+    return ClosedModel().solve(conditions)["filling_time_s"].reshape(conditions.shape)
 
 
 def filling_distance(velocity_fps, filling_time_s):
@@ -344,95 +338,24 @@ def _solve_closed(weight_lb, velocity_fps, sigma, porosity, canopy):
     return out
 
 
-@dataclass
-class OpeningHistory:
-    """Time histories of one or many openings; arrays end in the time axis.
+class ClosedModel(OpeningModel):
+    """The paper's closed solution: eqns 10-13 with its curve fits, to the letter.
 
-    Attributes
-    ----------
-    T : numpy.ndarray
-        Dimensionless time t / t_f [-].
-    time_s : numpy.ndarray
-        Time from snatch [s].
-    velocity_fps : numpy.ndarray
-        System velocity v [ft/s].
-    force_lbs : numpy.ndarray
-        Force on the payload F [lb].
-    drag_lbs, mass_rate_lbs, inertia_lbs : numpy.ndarray
-        The terms of eqn 1 (Fig. 1): canopy drag 1/2 rho C_D S v^2, the
-        mass-rate term (dm_i/dt + dm_a/dt) v and the inertia term
-        (m_p + m_i + m_a) dv/dt (negative while the system decelerates).
-        With gravity, ``weight_lbs`` is the canopy's weight along the path,
-        taken from the sum; without it, it is zero.
+    t_f solves eqn 12 by a safeguarded Newton iteration on Gauss-Legendre
+    quadrature; the peak force is the maximum of eqn 13 over 0 <= T <= 1.
     """
 
-    T: np.ndarray
-    time_s: np.ndarray
-    velocity_fps: np.ndarray
-    force_lbs: np.ndarray
-    drag_lbs: np.ndarray
-    mass_rate_lbs: np.ndarray
-    inertia_lbs: np.ndarray
-    weight_lbs: np.ndarray
+    name = "closed"
+    description = "the paper's eqns 10-13 with its curve fits (default)"
 
+    def solve(self, conditions):
+        """t_f (eqn 12), peak force and its time (eqn 13) at ``conditions``; 1-D arrays [s], [lb], [s]."""
+        c = conditions
+        return _solve_closed(c.weight_lb, c.velocity_fps, c.sigma, c.porosity, c.canopy)
 
-@dataclass
-class OpeningSolution:
-    """Result of :func:`solve_opening`; every array has the broadcast input shape.
-
-    Attributes
-    ----------
-    solver : str
-        ``"closed"`` or ``"numerical"``.
-    fills : numpy.ndarray of bool
-        False where eqn 12 has no root: the canopy cannot fill.
-    filling_time_s : numpy.ndarray
-        t_f [s].
-    A, B : numpy.ndarray
-        Parameters of eqn 11 [-] and [s/ft] (B from the closed solution's
-        definition, at this solver's t_f).
-    peak_force_lbs, peak_time_s : numpy.ndarray
-        Maximum force on the payload [lb] and its time after snatch [s].
-    opening_force_coefficient : numpy.ndarray
-        F_max / (q_s (C_D S)_max) [-].
-    filling_distance_ft : numpy.ndarray
-        v_o t_f, eqn 14 [ft].
-    weight_lb, velocity_fps, sigma, porosity : numpy.ndarray
-        The inputs, broadcast.
-    canopy : Canopy
-        The canopy, as given.
-    """
-
-    solver: str
-    fills: np.ndarray
-    filling_time_s: np.ndarray
-    A: np.ndarray
-    B: np.ndarray
-    peak_force_lbs: np.ndarray
-    peak_time_s: np.ndarray
-    opening_force_coefficient: np.ndarray
-    filling_distance_ft: np.ndarray
-    weight_lb: np.ndarray
-    velocity_fps: np.ndarray
-    sigma: np.ndarray
-    porosity: np.ndarray
-    canopy: Canopy
-    _history: object = field(repr=False, default=None)
-
-    def history(self, T=None):
-        """Opening histories at dimensionless times ``T`` (default 201 points).
-
-        Returns an :class:`OpeningHistory` whose arrays have the solution's
-        shape followed by the length of ``T``. Cases that do not fill are NaN.
-        """
-        T = np.linspace(0.0, 1.0, 201) if T is None else check_range("T", T, 0.0, 1.0)
-        return self._history(np.asarray(T, dtype=float))
-
-
-def _closed_history(solution):
-    """History function of the closed solution: eqns 10, 11 and 13."""
-
-    def history(T):
+    def history(self, solution, T):
+        """Eqns 10, 11 and 13 at ``T`` [-], with the eqn 1 terms of Fig. 1 on the fitted masses."""
+        T = np.asarray(T, dtype=float)
         expand = (..., None)
         A, B = solution.A[expand], solution.B[expand]
         W, v_o, t_f = solution.weight_lb[expand], solution.velocity_fps[expand], solution.filling_time_s[expand]
@@ -440,119 +363,13 @@ def _closed_history(solution):
         v = v_o * velocity_ratio(T, A, B, v_o)
         scale = W / (STANDARD_GRAVITY * A)  # slug: rho D_o^3 / 118.9
         dv_dt = -(2.0 * a * v + B * T * v**2) / (2.0 * t_f * (A + a * T))
-        drag = scale * B * T * v**2 / (2.0 * t_f)
-        mass_rate = scale * a * v / t_f
-        inertia = scale * a * T * dv_dt
         return OpeningHistory(
             T=np.broadcast_to(T, v.shape),
             time_s=T * t_f,
             velocity_fps=v,
             force_lbs=opening_force(T, A, B, v_o, W, t_f),
-            drag_lbs=drag,
-            mass_rate_lbs=mass_rate,
-            inertia_lbs=inertia,
+            drag_lbs=scale * B * T * v**2 / (2.0 * t_f),
+            mass_rate_lbs=scale * a * v / t_f,
+            inertia_lbs=scale * a * T * dv_dt,
             weight_lbs=np.zeros_like(v),
         )
-
-    return history
-
-
-def solve_opening(
-    weight_lb,
-    velocity_fps,
-    canopy,
-    porosity,
-    *,
-    sigma=None,
-    altitude_ft=None,
-    solver="closed",
-    **numerical_options,
-):
-    """Filling time and opening force of a parachute, for one or many cases.
-
-    Parameters
-    ----------
-    weight_lb : array_like
-        Suspended weight W [lb], > 0.
-    velocity_fps : array_like
-        Snatch velocity v_s [ft/s], > 0.
-    canopy : Canopy
-        Nominal diameter, C_D, D_pmax/D_o and line length (may hold arrays).
-    porosity : array_like or callable
-        Effective porosity c [-] in [0, 1/2.2), or ``c(sigma, velocity_fps)``
-        such as :class:`~jsbchute.porosity.TableIVPorosity`; evaluated at the
-        snatch conditions.
-    sigma : array_like, optional
-        Density ratio [-]. Give this or ``altitude_ft``.
-    altitude_ft : array_like, optional
-        Altitude [ft], -5,000 to 100,000, converted with the 1976 standard
-        atmosphere.
-    solver : {"closed", "numerical"}
-        ``"closed"``: the paper's eqns 10-13 with its curve fits, to the
-        letter. ``"numerical"``: eqns 1 and 3 integrated directly, see
-        :func:`jsbchute.numerical.solve_numerical`, which takes the
-        ``numerical_options``.
-
-    Returns
-    -------
-    OpeningSolution
-
-    Examples
-    --------
-    Table I, 200 lb at 13,000 ft and 300 fps (paper: 0.611 s and 4,600 lb):
-
-    >>> canopy = Canopy(28.0, cd=0.75, max_diameter_ratio=0.70)
-    >>> s = solve_opening(200, 300, canopy, 0.050, altitude_ft=13000)
-    >>> round(float(s.filling_time_s), 3), round(float(s.peak_force_lbs), -1)
-    (0.61, 4600.0)
-
-    Inputs broadcast, here over three velocities of Table II at 21,000 ft
-    (paper: 7,930, 10,870 and 14,090 lb):
-
-    >>> s = solve_opening(440, [300, 350, 400], canopy, 0.048, altitude_ft=21000)
-    >>> s.peak_force_lbs.round(-1)
-    array([ 7940., 10800., 14110.])
-    """
-    if solver not in SOLVERS:
-        raise InputError(f"solver = {solver!r} is not known; accepted: {', '.join(SOLVERS)}")
-    if (sigma is None) == (altitude_ft is None):
-        raise InputError("give exactly one of sigma and altitude_ft")
-    if numerical_options and solver != "numerical":
-        raise InputError(f"options {sorted(numerical_options)} apply to the numerical solver only")
-    weight = WEIGHT_LIMIT.check("weight_lb", weight_lb)
-    velocity = VELOCITY_LIMIT.check("velocity_fps", velocity_fps)
-    sigma = density_ratio(altitude_ft) if sigma is None else check_density_ratio(sigma)
-    c = porosity_module.evaluate(porosity, sigma, velocity)
-    shape = np.broadcast_shapes(
-        weight.shape, velocity.shape, sigma.shape, c.shape,
-        canopy.diameter_ft.shape, canopy.cd.shape, canopy.max_diameter_ratio.shape, canopy.line_length_ft.shape,
-    )
-    flat = [np.broadcast_to(x, shape).ravel() for x in (weight, velocity, sigma, c)]
-    flat_canopy = Canopy(*(np.broadcast_to(x, shape).ravel() for x in (
-        canopy.diameter_ft, canopy.cd, canopy.max_diameter_ratio, canopy.line_length_ft)))
-    if solver == "closed":
-        out = _solve_closed(*flat, flat_canopy)
-    else:
-        from .numerical import solve_numerical
-
-        out = solve_numerical(*flat, flat_canopy, **numerical_options)
-    t_f = out["filling_time_s"]
-    dynamic_pressure = 0.5 * SEA_LEVEL_DENSITY * flat[2] * flat[1] ** 2
-    results = {
-        "fills": np.isfinite(t_f),
-        "filling_time_s": t_f,
-        "A": mass_parameter(flat[0], flat[2], flat_canopy.diameter_ft),
-        "B": drag_parameter(t_f, flat_canopy.drag_area_ft2, flat_canopy.diameter_ft),
-        "peak_force_lbs": out["peak_force_lbs"],
-        "peak_time_s": out["peak_time_s"],
-        "opening_force_coefficient": out["peak_force_lbs"] / (dynamic_pressure * flat_canopy.drag_area_ft2),
-        "filling_distance_ft": filling_distance(flat[1], t_f),
-    }
-    results = {key: value.reshape(shape) for key, value in results.items()}
-    inputs = dict(zip(("weight_lb", "velocity_fps", "sigma", "porosity"), (x.reshape(shape) for x in flat)))
-    solution = OpeningSolution(solver=solver, canopy=canopy, **results, **inputs)
-    if solver == "closed":
-        solution._history = _closed_history(solution)
-    else:
-        solution._history = out["history"](shape)
-    return solution

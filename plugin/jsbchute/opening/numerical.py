@@ -26,20 +26,20 @@ The filling time is the t_f at which the volume of eqn 3 reaches V_max, found
 by shooting: each trial t_f is one fixed-step fourth-order Runge-Kutta
 integration in u = T^(1/2) (in u the square roots of eqns 2 and 9 are smooth),
 for all cases at once.
+
+The drag area, the air masses and their rate are the model's
+:class:`~jsbchute.opening.schedule.InflationSchedule`, the same one a JSBSim
+drop writes.
 """
 
 import numpy as np
 
 from ..errors import check_range
 from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
-from ..physics.canopy import (
-    apparent_mass,
-    apparent_mass_slope,
-    included_mass,
-    included_mass_slope,
-    inlet_diameter,
-    projected_diameter,
-)
+from ..physics.canopy import inlet_diameter, projected_diameter
+from .model import OpeningModel
+from .results import OpeningHistory
+from .schedule import InflationSchedule
 
 #: Growth factor between the trial filling times that bracket the root.
 _SCAN_FACTOR = 1.5
@@ -82,14 +82,14 @@ class _Case:
 
 def _rates(case, T, v, gamma, t_f):
     """Time derivatives dv/dt, dgamma/dt, dV/dt and the eqn 1 terms at T."""
-    s = T**case.n
-    ds_dT = case.n * T ** (case.n - 1.0)
+    schedule = InflationSchedule(case.drag_area, case.diameter, t_f, case.n)
+    s = schedule.area_fraction(T)
     rho, D_o = case.density, case.diameter
-    added_mass = included_mass(rho, D_o, s) + apparent_mass(rho, D_o, s)
-    added_mass_rate = (included_mass_slope(rho, D_o, s) + apparent_mass_slope(rho, D_o, s)) * ds_dT / t_f
+    added_mass = schedule.air_mass_slugs(T, rho)
+    added_mass_rate = schedule.air_mass_rate_slugs_per_s(T, rho)
     solid_mass = case.payload_mass + case.canopy_mass
     total_mass = solid_mass + added_mass
-    drag = 0.5 * rho * case.drag_area * s * v**2
+    drag = 0.5 * rho * schedule.drag_area_ft2(T) * v**2
     dv_dt = (solid_mass * case.g * np.sin(gamma) - drag - added_mass_rate * v) / total_mass
     dgamma_dt = solid_mass * case.g * np.cos(gamma) / (total_mass * v)
     inflow = (1.0 + 2.2 * case.c * s - s) * v * np.pi * inlet_diameter(D_o, case.line_length, s) ** 2 / 4.0
@@ -173,80 +173,6 @@ def _filling_time(case, steps):
     return t
 
 
-def solve_numerical(weight_lb, velocity_fps, sigma, porosity, canopy, *, gravity=False,
-                    flight_path_angle_deg=0.0, canopy_weight_lb=0.0, area_exponent=1.0, steps=60,
-                    filling_time_s=None):
-    """Filling time and opening force from eqns 1 and 3 integrated directly.
-
-    Parameters
-    ----------
-    weight_lb, velocity_fps, sigma, porosity : numpy.ndarray
-        1-D arrays of one length: suspended weight [lb], snatch velocity
-        [ft/s], density ratio [-] and effective porosity [-].
-    canopy : Canopy
-        With 1-D arrays of the same length.
-    gravity : bool
-        Include gravity along the flight path (eqn 1 of the paper neglects it).
-    flight_path_angle_deg : float or array_like
-        Flight-path angle below the horizontal at snatch [deg], -90 to 90.
-    canopy_weight_lb : float or array_like
-        Weight of the canopy and lines W_p [lb]; 0 is the paper's W_p << W_s.
-    area_exponent : float or array_like
-        n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
-    steps : int
-        Runge-Kutta steps from snatch to full inflation (60 give the filling
-        time and the peak force to about 2e-4 of their converged values; the
-        clipped start of eqn 8 limits the order near T = 0).
-    filling_time_s : float or array_like, optional
-        Integrate with this t_f [s] instead of solving eqn 3 for it, for
-        example to follow another model's filling time with these mass terms.
-
-    Returns
-    -------
-    dict
-        ``filling_time_s``, ``peak_force_lbs``, ``peak_time_s`` (1-D arrays)
-        and ``history``, a factory that, given the output shape, returns the
-        history function of :class:`~jsbchute.opening.OpeningSolution`.
-    """
-    check_range("flight_path_angle_deg", flight_path_angle_deg, -90.0, 90.0, "deg")
-    check_range("canopy_weight_lb", canopy_weight_lb, 0.0, np.inf, "lb")
-    check_range("area_exponent", area_exponent, 1.0, 4.0)
-    steps = int(check_range("steps", steps, 20, 100000))
-    case = _Case(weight_lb, velocity_fps, sigma, porosity, canopy, gravity,
-                 flight_path_angle_deg, canopy_weight_lb, area_exponent)
-    if filling_time_s is None:
-        t_f = _filling_time(case, steps)
-    else:
-        t_f = np.broadcast_to(check_range("filling_time_s", filling_time_s, 0.0, np.inf, "s",
-                                          low_inclusive=False), case.v0.shape).astype(float)
-    filled = np.isfinite(t_f)
-    n = t_f.size
-    u_nodes = np.linspace(0.0, 1.0, steps + 1)
-    T_nodes = u_nodes**2
-    node_values = {key: np.full((n, steps + 1), np.nan) for key in
-                   ("velocity_fps", "force_lbs", "drag_lbs", "mass_rate_lbs", "inertia_lbs", "weight_lbs")}
-    index = np.flatnonzero(filled)
-    if index.size:
-        sub = case.take(index)
-        _, (_, states) = _integrate(sub, t_f[index], steps, store=True)
-        v, gamma = states[0], states[1]
-        column = sub.as_column()
-        dv_dt, dgamma_dt, _, terms = _rates(column, T_nodes, v, gamma, t_f[index, None])
-        tangential = column.g * np.sin(gamma) - dv_dt
-        normal = column.g * np.cos(gamma) - v * dgamma_dt
-        node_values["velocity_fps"][index] = v
-        node_values["force_lbs"][index] = column.payload_mass * np.hypot(tangential, normal)
-        for key in ("drag", "mass_rate", "inertia", "weight"):
-            node_values[f"{key}_lbs"][index] = terms[key]
-    peak_force, peak_T = _parabolic_peak(node_values["force_lbs"], u_nodes)
-    return {
-        "filling_time_s": t_f,
-        "peak_force_lbs": peak_force,
-        "peak_time_s": peak_T * t_f,
-        "history": _history_factory(T_nodes, node_values, t_f),
-    }
-
-
 def _parabolic_peak(values, u):
     """Maximum of node values over the uniform grid ``u``, refined by a parabola.
 
@@ -273,21 +199,92 @@ def _parabolic_peak(values, u):
     return peak, position
 
 
-def _history_factory(T_nodes, node_values, t_f):
-    """History function on any T grid, interpolated linearly between the nodes."""
-    from .closed import OpeningHistory
+class NumericalModel(OpeningModel):
+    """Eqns 1 and 3 integrated directly, with the exact inlet diameter and air masses.
 
-    def factory(shape):
-        def history(T):
-            position = np.clip(np.searchsorted(T_nodes, T, side="right") - 1, 0, T_nodes.size - 2)
-            weight = (T - T_nodes[position]) / (T_nodes[position + 1] - T_nodes[position])
-            interpolated = {
-                key: (value[:, position] * (1.0 - weight) + value[:, position + 1] * weight).reshape(shape + T.shape)
-                for key, value in node_values.items()
-            }
-            t = t_f.reshape(shape)[..., None]
-            return OpeningHistory(T=np.broadcast_to(T, shape + T.shape), time_s=T * t, **interpolated)
+    Options of :meth:`solve`: ``gravity``, ``flight_path_angle_deg``,
+    ``canopy_weight_lb``, ``area_exponent``, ``steps``, ``filling_time_s``.
+    """
 
-        return history
+    name = "numerical"
+    description = "eqns 1 and 3 integrated directly"
+    options = ("gravity", "flight_path_angle_deg", "canopy_weight_lb", "area_exponent", "steps", "filling_time_s")
 
-    return factory
+    def solve(self, conditions, *, gravity=False, flight_path_angle_deg=0.0, canopy_weight_lb=0.0,
+              area_exponent=1.0, steps=60, filling_time_s=None):
+        """Filling time and opening force from eqns 1 and 3 integrated directly.
+
+        Parameters
+        ----------
+        conditions : OpeningConditions
+            The snatch conditions (1-D arrays of one length).
+        gravity : bool
+            Include gravity along the flight path (eqn 1 of the paper neglects it).
+        flight_path_angle_deg : float or array_like
+            Flight-path angle below the horizontal at snatch [deg], -90 to 90.
+        canopy_weight_lb : float or array_like
+            Weight of the canopy and lines W_p [lb]; 0 is the paper's W_p << W_s.
+        area_exponent : float or array_like
+            n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
+        steps : int
+            Runge-Kutta steps from snatch to full inflation (60 give the filling
+            time and the peak force to about 2e-4 of their converged values; the
+            clipped start of eqn 8 limits the order near T = 0).
+        filling_time_s : float or array_like, optional
+            Integrate with this t_f [s] instead of solving eqn 3 for it, for
+            example to follow another model's filling time with these mass terms.
+
+        Returns
+        -------
+        dict
+            ``filling_time_s`` [s], ``peak_force_lbs`` [lb], ``peak_time_s`` [s]
+            (1-D arrays) and ``nodes``, the history at the integration nodes.
+        """
+        check_range("flight_path_angle_deg", flight_path_angle_deg, -90.0, 90.0, "deg")
+        check_range("canopy_weight_lb", canopy_weight_lb, 0.0, np.inf, "lb")
+        check_range("area_exponent", area_exponent, 1.0, 4.0)
+        steps = int(check_range("steps", steps, 20, 100000))
+        c = conditions
+        case = _Case(c.weight_lb, c.velocity_fps, c.sigma, c.porosity, c.canopy, gravity,
+                     flight_path_angle_deg, canopy_weight_lb, area_exponent)
+        if filling_time_s is None:
+            t_f = _filling_time(case, steps)
+        else:
+            t_f = np.broadcast_to(check_range("filling_time_s", filling_time_s, 0.0, np.inf, "s",
+                                              low_inclusive=False), case.v0.shape).astype(float)
+        filled = np.isfinite(t_f)
+        n = t_f.size
+        u_nodes = np.linspace(0.0, 1.0, steps + 1)
+        T_nodes = u_nodes**2
+        node_values = {key: np.full((n, steps + 1), np.nan) for key in
+                       ("velocity_fps", "force_lbs", "drag_lbs", "mass_rate_lbs", "inertia_lbs", "weight_lbs")}
+        index = np.flatnonzero(filled)
+        if index.size:
+            sub = case.take(index)
+            _, (_, states) = _integrate(sub, t_f[index], steps, store=True)
+            v, gamma = states[0], states[1]
+            column = sub.as_column()
+            dv_dt, dgamma_dt, _, terms = _rates(column, T_nodes, v, gamma, t_f[index, None])
+            tangential = column.g * np.sin(gamma) - dv_dt
+            normal = column.g * np.cos(gamma) - v * dgamma_dt
+            node_values["velocity_fps"][index] = v
+            node_values["force_lbs"][index] = column.payload_mass * np.hypot(tangential, normal)
+            for key in ("drag", "mass_rate", "inertia", "weight"):
+                node_values[f"{key}_lbs"][index] = terms[key]
+        peak_force, peak_T = _parabolic_peak(node_values["force_lbs"], u_nodes)
+        nodes = OpeningHistory(T=T_nodes, time_s=T_nodes * t_f[:, None], **node_values)
+        return {"filling_time_s": t_f, "peak_force_lbs": peak_force, "peak_time_s": peak_T * t_f, "nodes": nodes}
+
+    def history(self, solution, T):
+        """The history at ``T`` [-], interpolated linearly between the integration nodes."""
+        T = np.asarray(T, dtype=float)
+        nodes = solution.nodes
+        T_nodes = nodes.T
+        position = np.clip(np.searchsorted(T_nodes, T, side="right") - 1, 0, T_nodes.size - 2)
+        weight = (T - T_nodes[position]) / (T_nodes[position + 1] - T_nodes[position])
+        interpolated = {
+            key: getattr(nodes, key)[..., position] * (1.0 - weight) + getattr(nodes, key)[..., position + 1] * weight
+            for key in ("velocity_fps", "force_lbs", "drag_lbs", "mass_rate_lbs", "inertia_lbs", "weight_lbs")
+        }
+        t_f = solution.filling_time_s[..., None]
+        return OpeningHistory(T=np.broadcast_to(T, t_f.shape[:-1] + T.shape), time_s=T * t_f, **interpolated)

@@ -41,7 +41,7 @@ class InflationSchedule:
     With s = T^n the projected-area fraction, the drag area is
     (C_D S)_max s, the air mass m_i(s) + m_a(s) of eqns 8 and 9 and its rate
     (dm_i/ds + dm_a/ds) (ds/dT) / t_f. Beyond T = 1 the canopy stays full:
-    s = 1 and the rate is zero.
+    s = 1 and the rate is zero (at T = 1 itself the rate is the one it fills with).
     """
 
     drag_area_max_ft2: object
@@ -55,10 +55,9 @@ class InflationSchedule:
         return np.clip(T, 0.0, 1.0) ** self.area_exponent
 
     def area_fraction_rate(self, T):
-        """ds/dT [-]; zero from T = 1 on."""
+        """ds/dT [-], up to T = 1 (the rate with which the canopy reaches full inflation); zero after."""
         T = np.asarray(T, dtype=float)
-        growing = (T >= 0.0) & (T < 1.0)
-        return np.where(growing, self.area_exponent * np.clip(T, 0.0, 1.0) ** (self.area_exponent - 1.0), 0.0)
+        return np.where(T <= 1.0, self.area_exponent * np.clip(T, 0.0, 1.0) ** (self.area_exponent - 1.0), 0.0)
 
     def drag_area_ft2(self, T):
         """Drag area (C_D S)(T) [ft^2]."""

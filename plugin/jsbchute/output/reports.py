@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ..opening.closed import solve_opening
+from ..opening import solve_opening
 from ..paper import FIGURES, SECTION_9_CLAIMS, TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
 from ..physics.canopy import Canopy
 from ..physics.porosity import TableIVPorosity

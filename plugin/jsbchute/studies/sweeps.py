@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import DropError, InputError
+from ..opening import solve_opening
 from ..opening.baselines import instant_opening, ramped_opening
-from ..opening.closed import solve_opening
 from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB
 from ..physics.atmosphere import density_ratio
 from ..physics.canopy import Canopy

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from ..opening.closed import solve_opening
+from ..opening import solve_opening
 from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
 from ..physics.canopy import Canopy
 from ..physics.porosity import porosity_table

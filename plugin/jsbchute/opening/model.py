@@ -1,0 +1,138 @@
+"""What every opening model shares: the checked snatch conditions and the model interface.
+
+A model solves openings at :class:`OpeningConditions` (one flat batch of
+cases), gives the history of a solution, and gives its inflation schedule
+(:class:`~jsbchute.opening.schedule.InflationSchedule`) for a trajectory.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError, Limit
+from ..physics import porosity as porosity_module
+from ..physics.atmosphere import check_density_ratio, density_ratio
+from ..physics.canopy import Canopy
+from .schedule import InflationSchedule
+
+WEIGHT_LIMIT = Limit(0.0, np.inf, "lb", low_inclusive=False)
+VELOCITY_LIMIT = Limit(0.0, np.inf, "ft/s", low_inclusive=False)
+
+
+@dataclass(frozen=True)
+class OpeningConditions:
+    """Checked snatch conditions of a batch of openings, flattened to 1-D.
+
+    Attributes
+    ----------
+    weight_lb : numpy.ndarray
+        Suspended weight W [lb].
+    velocity_fps : numpy.ndarray
+        Snatch velocity v_o [ft/s].
+    sigma : numpy.ndarray
+        Density ratio [-].
+    porosity : numpy.ndarray
+        Effective porosity c [-] at these conditions.
+    canopy : Canopy
+        The canopy, each field a 1-D array of the same length.
+    shape : tuple
+        The broadcast shape of the inputs, to which results are reshaped.
+    """
+
+    weight_lb: np.ndarray
+    velocity_fps: np.ndarray
+    sigma: np.ndarray
+    porosity: np.ndarray
+    canopy: Canopy
+    shape: tuple
+
+    @classmethod
+    def from_inputs(cls, weight_lb, velocity_fps, canopy, porosity, sigma=None, altitude_ft=None):
+        """Check and broadcast the inputs of :func:`~jsbchute.opening.solve_opening`.
+
+        Parameters
+        ----------
+        weight_lb : array_like
+            Suspended weight [lb], > 0.
+        velocity_fps : array_like
+            Snatch velocity [ft/s], > 0.
+        canopy : Canopy
+            May hold arrays.
+        porosity : array_like or callable
+            c [-], or ``c(sigma, velocity_fps)``, evaluated at the snatch conditions.
+        sigma : array_like, optional
+            Density ratio [-]; give this or ``altitude_ft``.
+        altitude_ft : array_like, optional
+            Altitude [ft], converted with the 1976 standard atmosphere.
+
+        Returns
+        -------
+        OpeningConditions
+        """
+        if (sigma is None) == (altitude_ft is None):
+            raise InputError("give exactly one of sigma and altitude_ft")
+        weight = WEIGHT_LIMIT.check("weight_lb", weight_lb)
+        velocity = VELOCITY_LIMIT.check("velocity_fps", velocity_fps)
+        sigma = density_ratio(altitude_ft) if sigma is None else check_density_ratio(sigma)
+        c = porosity_module.evaluate(porosity, sigma, velocity)
+        fields = (canopy.diameter_ft, canopy.cd, canopy.max_diameter_ratio, canopy.line_length_ft)
+        shape = np.broadcast_shapes(weight.shape, velocity.shape, sigma.shape, c.shape, *(f.shape for f in fields))
+        weight, velocity, sigma, c = (np.broadcast_to(x, shape).ravel() for x in (weight, velocity, sigma, c))
+        flat_canopy = Canopy(*(np.broadcast_to(x, shape).ravel() for x in fields))
+        return cls(weight, velocity, sigma, c, flat_canopy, shape)
+
+
+class OpeningModel:
+    """The interface of an opening model; subclasses register under :attr:`name`.
+
+    A model's :meth:`solve` returns 1-D arrays of ``filling_time_s`` (NaN where
+    the canopy cannot fill), ``peak_force_lbs`` and ``peak_time_s``, and
+    optionally ``nodes``, an :class:`~jsbchute.opening.results.OpeningHistory`
+    that its :meth:`history` reads back.
+    """
+
+    #: The name the registry knows the model by.
+    name = ""
+    #: One line for listings and help texts.
+    description = ""
+    #: Keyword options :meth:`solve` accepts.
+    options = ()
+    #: Whether the model predicts the filling time (the theories) or is given it (the baselines).
+    predicts_filling_time = True
+
+    def check_options(self, options):
+        """Raise :class:`InputError` for an option this model does not take."""
+        unknown = sorted(set(options) - set(self.options))
+        if unknown:
+            accepted = ", ".join(self.options) or "none"
+            raise InputError(f"options {unknown} do not apply to the {self.name} model; it takes: {accepted}")
+
+    def solve(self, conditions, **options):
+        """Filling time and peak force at ``conditions`` (an :class:`OpeningConditions`); see the class."""
+        raise NotImplementedError
+
+    def history(self, solution, T):
+        """The :class:`~jsbchute.opening.results.OpeningHistory` of ``solution`` at times ``T`` [-]."""
+        raise NotImplementedError
+
+    def schedule(self, canopy, filling_time_s):
+        """The inflation schedule of ``canopy`` filling in ``filling_time_s`` [s].
+
+        The theories grow the drag area linearly in T with the air masses of
+        eqns 8 and 9.
+
+        Parameters
+        ----------
+        canopy : Canopy
+            The canopy that opens.
+        filling_time_s : float or numpy.ndarray
+            Its filling time [s].
+
+        Returns
+        -------
+        InflationSchedule
+        """
+        return InflationSchedule(canopy.drag_area_ft2, canopy.diameter_ft, filling_time_s)
+
+    def __repr__(self):
+        return f"<opening model {self.name!r}: {self.description}>"
