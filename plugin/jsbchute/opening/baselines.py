@@ -111,8 +111,8 @@ class InstantModel(OpeningModel):
                          "its force is the drag at snatch, peak_force_lbs")
 
     def schedule(self, canopy, filling_time_s=0.0):
-        """The full drag area from snatch on, no air mass (``filling_time_s`` is ignored)."""
-        return InflationSchedule(canopy.drag_area_ft2, canopy.diameter_ft, 0.0, air_masses=False)
+        """The full drag area from snatch on (s = T^0 = 1), no air mass; ``filling_time_s`` is ignored."""
+        return InflationSchedule(canopy.drag_area_ft2, canopy.diameter_ft, 0.0, area_exponent=0.0, air_masses=False)
 
 
 class RampModel(OpeningModel):
