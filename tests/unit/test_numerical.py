@@ -101,3 +101,48 @@ def test_bad_numerical_options(option, value, test_canopy):
 def test_numerical_options_refused_by_closed(test_canopy):
     with pytest.raises(InputError, match="do not apply to the closed model"):
         solve_opening(200, 300, test_canopy, 0.05, altitude_ft=13000, gravity=True)
+
+
+#: A start from a reefed state that is all but closed differs from the closed start by
+#: the volume and area it already has (1e-6 of full): far below this.
+NIL_REEFED_TOLERANCE = 1e-3
+
+
+def test_a_disreef_from_a_nil_reefed_state_is_the_unreefed_opening(test_canopy):
+    tiny = 1e-6
+    closed = solve_opening(440, 300, test_canopy, 0.051, altitude_ft=13000, solver="numerical")
+    disreef = solve_opening(440, 300, test_canopy, 0.051, altitude_ft=13000, solver="numerical",
+                            start_area_fraction=tiny, start_volume_ft3=tiny * float(test_canopy.max_volume_ft3),
+                            start_drag_area_ft2=tiny * float(test_canopy.drag_area_ft2))
+    assert float(disreef.filling_time_s) == pytest.approx(float(closed.filling_time_s), rel=NIL_REEFED_TOLERANCE)
+    assert float(disreef.peak_force_lbs) == pytest.approx(float(closed.peak_force_lbs), rel=NIL_REEFED_TOLERANCE)
+
+
+def test_a_disreef_fills_from_the_reefed_volume_to_the_full_one(test_canopy):
+    """Eqn 3 integrated independently from the reefed volume at the solver's t_f and velocity history."""
+    from jsbchute.physics.canopy import inlet_diameter, max_volume, projected_diameter
+
+    reefed_ratio, c = 0.35, 0.051
+    s_r = (reefed_ratio / 0.70) ** 2
+    V_r = float(max_volume(28.0, reefed_ratio))
+    D_r = 0.2 * float(test_canopy.drag_area_ft2)
+    s = solve_opening(440, 150, test_canopy, c, altitude_ft=13000, solver="numerical",
+                      start_area_fraction=s_r, start_volume_ft3=V_r, start_drag_area_ft2=D_r)
+    full = solve_opening(440, 150, test_canopy, c, altitude_ft=13000, solver="numerical")
+    assert float(s.filling_time_s) < float(full.filling_time_s), "an open reefed canopy fills sooner"
+    T = np.linspace(0.0, 1.0, 4001)
+    area = s_r + (1 - s_r) * T
+    v = s.history(T).velocity_fps
+    inflow = (1 + 2.2 * c * area - area) * v * np.pi * inlet_diameter(28.0, 28.0, area) ** 2 / 4
+    outflow = 1.1 * c * v * np.pi * projected_diameter(28.0, area) ** 2 / 2
+    volume = V_r + float(s.filling_time_s) * np.trapezoid(inflow - outflow, T)
+    assert volume == pytest.approx(float(test_canopy.max_volume_ft3), rel=1e-4)
+    drag = s.history(np.array([0.0])).drag_lbs
+    assert float(drag[..., 0]) == pytest.approx(0.5 * 0.0023768924 * float(s.sigma) * 150.0**2 * D_r, rel=1e-9)
+
+
+def test_a_reefed_start_must_be_inside_the_canopy(test_canopy):
+    with pytest.raises(InputError, match="end_area_fraction must exceed start_area_fraction"):
+        solve_opening(440, 300, test_canopy, 0.05, sigma=0.8, solver="numerical", start_area_fraction=1.0)
+    with pytest.raises(InputError, match="below the canopy's V_max"):
+        solve_opening(440, 300, test_canopy, 0.05, sigma=0.8, solver="numerical", start_volume_ft3=1e6)

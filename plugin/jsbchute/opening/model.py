@@ -115,7 +115,8 @@ class OpeningModel:
         """The :class:`~jsbchute.opening.results.OpeningHistory` of ``solution`` at times ``T`` [-]."""
         raise NotImplementedError
 
-    def schedule(self, canopy, filling_time_s):
+    def schedule(self, canopy, filling_time_s, start_area_fraction=0.0, end_area_fraction=1.0,
+                 start_drag_area_ft2=0.0):
         """The inflation schedule of ``canopy`` filling in ``filling_time_s`` [s].
 
         The theories grow the drag area linearly in T with the air masses of
@@ -124,15 +125,22 @@ class OpeningModel:
         Parameters
         ----------
         canopy : Canopy
-            The canopy that opens.
+            The canopy that opens (for a reefed stage, the reefed canopy).
         filling_time_s : float or numpy.ndarray
             Its filling time [s].
+        start_area_fraction, end_area_fraction : float
+            Projected-area fraction of the full canopy at snatch and at the
+            end of the stage [-] (see :class:`InflationSchedule`).
+        start_drag_area_ft2 : float
+            Drag area at snatch [ft^2] (the reefed one for a disreef).
 
         Returns
         -------
         InflationSchedule
         """
-        return InflationSchedule(canopy.drag_area_ft2, canopy.diameter_ft, filling_time_s)
+        return InflationSchedule(canopy.drag_area_ft2, canopy.diameter_ft, filling_time_s,
+                                 start_area_fraction=start_area_fraction, end_area_fraction=end_area_fraction,
+                                 start_drag_area_ft2=start_drag_area_ft2)
 
     def __repr__(self):
         return f"<opening model {self.name!r}: {self.description}>"

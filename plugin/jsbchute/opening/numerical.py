@@ -34,12 +34,15 @@ drop writes.
 
 import numpy as np
 
-from ..errors import check_range
+from ..errors import InputError, Limit, check_range
 from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from ..physics.canopy import inlet_diameter, projected_diameter
 from .model import OpeningModel
 from .results import OpeningHistory
 from .schedule import InflationSchedule
+
+AREA_FRACTION_LIMIT = Limit(0.0, 1.0)
+NON_NEGATIVE = Limit(0.0, np.inf)
 
 #: Growth factor between the trial filling times that bracket the root.
 _SCAN_FACTOR = 1.5
@@ -50,7 +53,7 @@ class _Case:
     """Inputs of a batch of openings, flattened to 1-D, with derived constants."""
 
     def __init__(self, weight_lb, velocity_fps, sigma, porosity, canopy, gravity,
-                 flight_path_angle_deg, canopy_weight_lb, area_exponent):
+                 flight_path_angle_deg, canopy_weight_lb, area_exponent, start):
         n = weight_lb.size
         self.v0 = velocity_fps
         self.c = porosity
@@ -64,6 +67,8 @@ class _Case:
         self.line_length = canopy.line_length_ft
         self.drag_area = canopy.drag_area_ft2
         self.max_volume = canopy.max_volume_ft3
+        self.start_area_fraction, self.end_area_fraction, self.start_volume, self.start_drag_area = (
+            np.broadcast_to(value, (n,)) for value in start)
 
     def take(self, index):
         """The cases at ``index`` (an integer array), as a new _Case."""
@@ -82,7 +87,9 @@ class _Case:
 
 def _rates(case, T, v, gamma, t_f):
     """Time derivatives dv/dt, dgamma/dt, dV/dt and the eqn 1 terms at T."""
-    schedule = InflationSchedule(case.drag_area, case.diameter, t_f, case.n)
+    schedule = InflationSchedule(case.drag_area, case.diameter, t_f, case.n,
+                                 start_area_fraction=case.start_area_fraction,
+                                 end_area_fraction=case.end_area_fraction, start_drag_area_ft2=case.start_drag_area)
     s = schedule.area_fraction(T)
     rho, D_o = case.density, case.diameter
     added_mass = schedule.air_mass_slugs(T, rho)
@@ -107,7 +114,7 @@ def _integrate(case, t_f, steps, store=False):
     """RK4 in u = T^(1/2) from snatch to T = 1; the volume at T = 1, and the nodes."""
     u = np.linspace(0.0, 1.0, steps + 1)
     h = u[1] - u[0]
-    state = np.stack([case.v0.astype(float), case.gamma0.astype(float), np.zeros_like(t_f)])
+    state = np.stack([case.v0.astype(float), case.gamma0.astype(float), case.start_volume + np.zeros_like(t_f)])
     nodes = [state] if store else None
 
     def derivative(u_value, y):
@@ -138,7 +145,7 @@ def _filling_time(case, steps):
     n = case.v0.size
     inflow = _steady_inflow_integral(case)
     # The infinite-mass filling time; a finite mass fills later, within the scan.
-    estimate = case.max_volume / (case.v0 * np.where(inflow > 0.0, inflow, np.nan))
+    estimate = (case.max_volume - case.start_volume) / (case.v0 * np.where(inflow > 0.0, inflow, np.nan))
     trial = estimate[:, None] * _SCAN_FACTOR ** _SCAN_POWERS[None, :]
     repeated = case.take(np.repeat(np.arange(n), _SCAN_POWERS.size))
     volume, _ = _integrate(repeated, trial.ravel(), steps)
@@ -150,7 +157,7 @@ def _filling_time(case, steps):
     high = trial[rows, first]
     f_high = residual[rows, first]
     low = np.where(first > 0, trial[rows, np.maximum(first - 1, 0)], 0.0)
-    f_low = np.where(first > 0, residual[rows, np.maximum(first - 1, 0)], -case.max_volume)
+    f_low = np.where(first > 0, residual[rows, np.maximum(first - 1, 0)], case.start_volume - case.max_volume)
     t = np.full(n, np.nan)
     active = np.flatnonzero(fills)
     side = np.zeros(n, dtype=int)
@@ -202,16 +209,18 @@ def _parabolic_peak(values, u):
 class NumericalModel(OpeningModel):
     """Eqns 1 and 3 integrated directly, with the exact inlet diameter and air masses.
 
-    Options of :meth:`solve`: ``gravity``, ``flight_path_angle_deg``,
-    ``canopy_weight_lb``, ``area_exponent``, ``steps``, ``filling_time_s``.
+    Options of :meth:`solve`: gravity along the path, the canopy's weight, the
+    area growth, the steps, a given t_f, and a start from a reefed state.
     """
 
     name = "numerical"
     description = "eqns 1 and 3 integrated directly"
-    options = ("gravity", "flight_path_angle_deg", "canopy_weight_lb", "area_exponent", "steps", "filling_time_s")
+    options = ("gravity", "flight_path_angle_deg", "canopy_weight_lb", "area_exponent", "steps", "filling_time_s",
+               "start_area_fraction", "end_area_fraction", "start_volume_ft3", "start_drag_area_ft2")
 
     def solve(self, conditions, *, gravity=False, flight_path_angle_deg=0.0, canopy_weight_lb=0.0,
-              area_exponent=1.0, steps=60, filling_time_s=None):
+              area_exponent=1.0, steps=60, filling_time_s=None, start_area_fraction=0.0, end_area_fraction=1.0,
+              start_volume_ft3=0.0, start_drag_area_ft2=0.0):
         """Filling time and opening force from eqns 1 and 3 integrated directly.
 
         Parameters
@@ -233,6 +242,24 @@ class NumericalModel(OpeningModel):
         filling_time_s : float or array_like, optional
             Integrate with this t_f [s] instead of solving eqn 3 for it, for
             example to follow another model's filling time with these mass terms.
+        start_area_fraction, end_area_fraction : float or array_like
+            Projected-area fraction of the full canopy at snatch and at full
+            inflation [-], 0 to 1: 0 and 1 open the closed canopy fully; a
+            reefed stage (a ``canopy`` of the reefed drag area and D_pmax) ends
+            at its reefed fraction; a disreef starts there.
+        start_volume_ft3 : float or array_like
+            Canopy volume at snatch [ft^3], below the canopy's V_max: 0 for a
+            closed canopy, the reefed V_max for a disreef.
+        start_drag_area_ft2 : float or array_like
+            Drag area at snatch [ft^2]: 0, or the reefed drag area for a disreef.
+
+        Notes
+        -----
+        A disreef (a start from an open, reefed canopy) goes beyond the paper,
+        whose opening starts from a closed canopy: eqns 1 and 3 are integrated
+        from the reefed volume, area and air mass, with the inflow of eqn 5 at
+        the growing area fraction. With a nil reefed state it is the opening
+        of the closed canopy.
 
         Returns
         -------
@@ -245,8 +272,16 @@ class NumericalModel(OpeningModel):
         check_range("area_exponent", area_exponent, 1.0, 4.0)
         steps = int(check_range("steps", steps, 20, 100000))
         c = conditions
+        start = (AREA_FRACTION_LIMIT.check("start_area_fraction", start_area_fraction),
+                 AREA_FRACTION_LIMIT.check("end_area_fraction", end_area_fraction),
+                 NON_NEGATIVE.check("start_volume_ft3", start_volume_ft3),
+                 NON_NEGATIVE.check("start_drag_area_ft2", start_drag_area_ft2))
+        if np.any(start[1] <= start[0]):
+            raise InputError("end_area_fraction must exceed start_area_fraction: the canopy grows")
+        if np.any(start[2] >= c.canopy.max_volume_ft3):
+            raise InputError("start_volume_ft3 must be below the canopy's V_max (the volume it fills to)")
         case = _Case(c.weight_lb, c.velocity_fps, c.sigma, c.porosity, c.canopy, gravity,
-                     flight_path_angle_deg, canopy_weight_lb, area_exponent)
+                     flight_path_angle_deg, canopy_weight_lb, area_exponent, start)
         if filling_time_s is None:
             t_f = _filling_time(case, steps)
         else:

@@ -35,13 +35,21 @@ class InflationSchedule:
     air_masses : bool
         Whether the included and apparent air masses act (False for the
         baselines that other trajectory tools use, which have none).
+    start_area_fraction, end_area_fraction : float or numpy.ndarray
+        Projected-area fraction s of the full canopy at T = 0 and at T = 1 [-]:
+        0 and 1 for an opening from the closed canopy to the full one; a
+        reefed stage ends at its reefed fraction, and a disreef starts there.
+    start_drag_area_ft2 : float or numpy.ndarray
+        Drag area at T = 0 [ft^2]: 0 from the closed canopy, the reefed drag
+        area for a disreef.
 
     Notes
     -----
-    With s = T^n the projected-area fraction, the drag area is
-    (C_D S)_max s, the air mass m_i(s) + m_a(s) of eqns 8 and 9 and its rate
-    (dm_i/ds + dm_a/ds) (ds/dT) / t_f. Beyond T = 1 the canopy stays full:
-    s = 1 and the rate is zero (at T = 1 itself the rate is the one it fills with).
+    With x = T^n, the projected-area fraction is s = s_0 + (s_1 - s_0) x and
+    the drag area D_0 + ((C_D S)_max - D_0) x; the air mass is m_i(s) + m_a(s)
+    of eqns 8 and 9 and its rate (dm_i/ds + dm_a/ds) (ds/dT) / t_f. Beyond
+    T = 1 the canopy stays as it is at T = 1 and the rate is zero (at T = 1
+    itself the rate is the one it fills with).
     """
 
     drag_area_max_ft2: object
@@ -49,19 +57,29 @@ class InflationSchedule:
     filling_time_s: object
     area_exponent: object = 1.0
     air_masses: bool = True
+    start_area_fraction: object = 0.0
+    end_area_fraction: object = 1.0
+    start_drag_area_ft2: object = 0.0
+
+    def _growth(self, T):
+        """x = T^n, held at 1 from T = 1 on [-]."""
+        return np.clip(T, 0.0, 1.0) ** self.area_exponent
 
     def area_fraction(self, T):
-        """Projected-area fraction s = T^n [-], 1 from T = 1 on."""
-        return np.clip(T, 0.0, 1.0) ** self.area_exponent
+        """Projected-area fraction s of the full canopy [-]."""
+        s0 = self.start_area_fraction
+        return s0 + (self.end_area_fraction - s0) * self._growth(T)
 
     def area_fraction_rate(self, T):
         """ds/dT [-], up to T = 1 (the rate with which the canopy reaches full inflation); zero after."""
         T = np.asarray(T, dtype=float)
-        return np.where(T <= 1.0, self.area_exponent * np.clip(T, 0.0, 1.0) ** (self.area_exponent - 1.0), 0.0)
+        growth_rate = self.area_exponent * np.clip(T, 0.0, 1.0) ** (self.area_exponent - 1.0)
+        return np.where(T <= 1.0, (self.end_area_fraction - self.start_area_fraction) * growth_rate, 0.0)
 
     def drag_area_ft2(self, T):
         """Drag area (C_D S)(T) [ft^2]."""
-        return self.drag_area_max_ft2 * self.area_fraction(T)
+        d0 = self.start_drag_area_ft2
+        return d0 + (self.drag_area_max_ft2 - d0) * self._growth(T)
 
     def air_mass_slugs(self, T, density):
         """Included plus apparent air mass m_i + m_a, eqns 8 and 9 [slug].
