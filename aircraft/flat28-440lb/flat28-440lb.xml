@@ -12,12 +12,9 @@
       It is modelled as a cylinder 2 ft across and 3 ft long (inertia of a uniform cylinder) with a
       bluff-body drag coefficient of 0.8 on its 3.14 ft^2 frontal area.</note>
   </fileheader>
-  <metrics>
-    <wingarea unit="FT2">3.14</wingarea>
-    <wingspan unit="FT">2.0</wingspan>
-    <chord unit="FT">2.0</chord>
-    <location name="AERORP" unit="IN"><x>0</x><y>0</y><z>0</z></location>
-  </metrics>
+  <!-- Metrics, ground contact and aerodynamics are shared by the flat28-* vehicles
+       (aircraft/flat28-common/): they differ in their mass balance only. -->
+  <metrics file="../flat28-common/metrics.xml"/>
   <mass_balance>
     <ixx unit="SLUG*FT2">6.8</ixx>
     <iyy unit="SLUG*FT2">13.7</iyy>
@@ -25,30 +22,8 @@
     <emptywt unit="LBS">440</emptywt>
     <location name="CG" unit="IN"><x>0</x><y>0</y><z>0</z></location>
   </mass_balance>
-  <ground_reactions>
-    <contact type="STRUCTURE" name="BOTTOM">
-      <location unit="IN"><x>0</x><y>0</y><z>-12</z></location>
-      <static_friction>0.8</static_friction>
-      <dynamic_friction>0.5</dynamic_friction>
-      <spring_coeff unit="LBS/FT">20000</spring_coeff>
-      <damping_coeff unit="LBS/FT/SEC">2000</damping_coeff>
-    </contact>
-  </ground_reactions>
+  <ground_reactions file="../flat28-common/ground-reactions.xml"/>
   <system file="parachute-flat28"/>
   <external_reactions file="../../systems/parachute-reactions.xml"/>
-  <aerodynamics>
-    <!-- Body drag coefficient of the payload on its frontal area (assumed: a bluff body). -->
-    <property value="0.8">aero/payload-cd</property>
-    <axis name="DRAG">
-      <function name="aero/force/drag">
-        <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>aero/payload-cd</property>
-        </product>
-      </function>
-    </axis>
-    <!-- A bluff body with its riser at the CG: no aerodynamic moments. -->
-    <axis name="PITCH"/>
-  </aerodynamics>
+  <aerodynamics file="../flat28-common/aerodynamics.xml"/>
 </fdm_config>
