@@ -1,6 +1,7 @@
 """Drops through JSBSim: every run script, the outputs, and what goes wrong."""
 
 import json
+import shutil
 from pathlib import Path
 
 import pytest
@@ -87,6 +88,7 @@ def test_script_that_does_not_parse(tmp_path):
 def test_model_without_parachute(tmp_path):
     root = tmp_path / "root"
     (root / "aircraft" / "bare").mkdir(parents=True)
+    shutil.copytree(jsbsim_root() / "aircraft" / "flat28-common", root / "aircraft" / "flat28-common")
     model = (jsbsim_root() / "aircraft" / "flat28-200lb" / "flat28-200lb.xml").read_text()
     model = model.replace('<system file="parachute-flat28"/>', "")
     model = model.replace('<external_reactions file="../../systems/parachute-reactions.xml"/>', "")
