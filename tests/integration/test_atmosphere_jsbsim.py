@@ -11,10 +11,14 @@ SIGMA_TOLERANCE = 1e-4
 
 
 @pytest.fixture(scope="module")
-def jsbsim_sigma():
+def jsbsim_sigma(tmp_path_factory):
     fdm = jsbsim.FGFDMExec(None)
     fdm.set_debug_level(0)
+    # The ball model's output directive writes BallOut.csv: into a temporary folder, not
+    # the working directory (JSBSim opens the file at run_ic even with output disabled).
+    fdm.set_output_path(str(tmp_path_factory.mktemp("jsbsim-output")))
     fdm.load_model("ball")
+    fdm.disable_output()
     altitudes = np.linspace(0.0, 100000.0, 201)
     sigma = []
     for altitude in altitudes:
