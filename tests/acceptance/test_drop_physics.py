@@ -15,6 +15,8 @@ from jsbchute import Canopy, Drop, DropError, solve_opening
 from jsbchute.coupling.scripts import release_initialization
 from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY
 
+pytestmark = pytest.mark.jsbsim
+
 #: JSBSim against the opening model with the same mass terms and t_f (measured:
 #: velocity within 0.1 %, force within 0.11 % of the peak, peak within 0.03 %).
 SAME_EQUATIONS_TOLERANCE = 0.01

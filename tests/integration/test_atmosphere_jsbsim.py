@@ -6,6 +6,8 @@ import pytest
 from jsbchute import density_ratio
 from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY
 
+pytestmark = pytest.mark.jsbsim
+
 #: Largest accepted difference in sigma from JSBSim, 0 to 100,000 ft.
 SIGMA_TOLERANCE = 1e-4
 

@@ -20,6 +20,7 @@ def test_there_are_scripts_for_the_nine_test_conditions():
             assert f"flat28-{weight}lb-{altitude}ft" in names
 
 
+@pytest.mark.jsbsim
 @pytest.mark.parametrize("script", SCRIPTS, ids=[p.stem for p in SCRIPTS])
 def test_every_script_runs_to_ground_contact(script):
     result = Drop(script).run()
@@ -48,6 +49,7 @@ def _write_script(tmp_path, model, events, altitude=6000.0, velocity=250.0, end=
     return script
 
 
+@pytest.mark.jsbsim
 def test_static_line_deploys_at_its_length():
     result = Drop("scripts/g12-a22-static-line.xml").run()
     history = result.history
@@ -57,12 +59,14 @@ def test_static_line_deploys_at_its_length():
     assert history["phase"][at_deploy][0] == "deploying"
 
 
+@pytest.mark.jsbsim
 def test_altitude_deployment():
     result = Drop("scripts/flat28-200lb-altitude-deploy.xml").run()
     deploy = result.history["time_s"] >= result.summary.deploy_time_s
     assert result.history["altitude_ft"][deploy][0] == pytest.approx(1200, abs=5)
 
 
+@pytest.mark.jsbsim
 def test_outputs_written(tmp_path):
     result = Drop("scripts/flat28-440lb-6000ft.xml").run()
     paths = write_outputs(result, tmp_path / "out")
@@ -78,6 +82,7 @@ def test_missing_script():
         Drop("nowhere.xml")
 
 
+@pytest.mark.jsbsim
 def test_script_that_does_not_parse(tmp_path):
     bad = tmp_path / "bad.xml"
     bad.write_text("<runscript><use aircraft=")
@@ -85,6 +90,7 @@ def test_script_that_does_not_parse(tmp_path):
         Drop(bad).run()
 
 
+@pytest.mark.jsbsim
 def test_model_without_parachute(tmp_path):
     root = tmp_path / "root"
     (root / "aircraft" / "bare").mkdir(parents=True)
@@ -102,6 +108,7 @@ def test_model_without_parachute(tmp_path):
         Drop(script, root=root).run()
 
 
+@pytest.mark.jsbsim
 def test_deployment_never_commanded_keeps_the_history(tmp_path):
     script = _write_script(tmp_path, "flat28-200lb", [], altitude=3000.0, end=5)
     with pytest.raises(DropError, match="deployment never commanded") as error:
@@ -109,6 +116,7 @@ def test_deployment_never_commanded_keeps_the_history(tmp_path):
     assert error.value.result.history["time_s"][-1] == pytest.approx(5.0, abs=0.1)
 
 
+@pytest.mark.jsbsim
 def test_landed_before_snatch(tmp_path):
     script = _write_script(tmp_path, "flat28-200lb",
                            [("late", "simulation/sim-time-sec ge 100", '<set name="parachute/deploy-cmd" value="1"/>')],
@@ -118,6 +126,7 @@ def test_landed_before_snatch(tmp_path):
     assert error.value.result.summary.status == "landed before snatch"
 
 
+@pytest.mark.jsbsim
 def test_canopy_that_cannot_fill_is_a_result(tmp_path):
     script = _write_script(tmp_path, "flat28-200lb", [
         ("porous", "simulation/sim-time-sec ge 0", '<set name="parachute/porosity" value="0.4"/>'),
@@ -129,6 +138,7 @@ def test_canopy_that_cannot_fill_is_a_result(tmp_path):
     assert result.history["phase"][-1] == "deploying"
 
 
+@pytest.mark.jsbsim
 def test_cli_default_demo(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     assert main(["drop", "--no-plot"]) == 0
@@ -137,6 +147,7 @@ def test_cli_default_demo(tmp_path, monkeypatch, capsys):
     assert (tmp_path / "jsbchute-output" / "demo" / "summary.json").is_file()
 
 
+@pytest.mark.jsbsim
 def test_cli_model_options_json(tmp_path, capsys):
     status = main(["drop", "--model", "flat28-820lb", "--altitude", "13000", "--velocity", "320",
                    "--heading", "90", "--deploy-delay", "0.5", "--output", str(tmp_path), "--json"])
@@ -164,6 +175,7 @@ def test_cli_bad_input_exit_2(args, message, capsys, tmp_path, monkeypatch):
     assert message in capsys.readouterr().err
 
 
+@pytest.mark.jsbsim
 def test_cli_failed_drop_writes_what_was_simulated(tmp_path, capsys):
     script = _write_script(tmp_path, "flat28-200lb", [], altitude=3000.0, end=3)
     assert main(["drop", str(script), "--output", str(tmp_path / "out"), "--no-plot"]) == 2
@@ -172,6 +184,7 @@ def test_cli_failed_drop_writes_what_was_simulated(tmp_path, capsys):
     assert (tmp_path / "out" / "history.csv").is_file()
 
 
+@pytest.mark.jsbsim
 def test_invalid_canopy_property_at_snatch(tmp_path):
     script = _write_script(tmp_path, "flat28-200lb", [
         ("bad", "simulation/sim-time-sec ge 0", '<set name="parachute/porosity" value="0.6"/>'),
@@ -181,6 +194,7 @@ def test_invalid_canopy_property_at_snatch(tmp_path):
         Drop(script).run()
 
 
+@pytest.mark.jsbsim
 def test_wind_from_jsbsim_atmosphere_drifts_the_load(tmp_path):
     """A 20 ft/s wind toward the east carries the canopy with it for the whole descent."""
     calm = Drop(_write_script(tmp_path, "flat28-440lb", [

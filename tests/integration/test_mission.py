@@ -53,6 +53,7 @@ def test_local_offsets_round_trip():
     assert north == pytest.approx(1500.0, abs=1e-3) and east == pytest.approx(-2500.0, abs=1e-3)
 
 
+@pytest.mark.jsbsim
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.stem for p in EXAMPLES])
 def test_carp_lands_the_nominal_drop_on_the_target(path):
     carp = find_carp(load_scenario(path))
@@ -63,6 +64,7 @@ def test_carp_lands_the_nominal_drop_on_the_target(path):
     assert carp["forward_throw_ft"] > 0 and carp["drift_ft"] > 0
 
 
+@pytest.mark.jsbsim
 def test_carp_in_still_air_is_the_forward_throw_behind_the_target():
     scenario = parse_scenario(_scenario(**{"wind.speed_kt": 0.0}))
     carp = find_carp(scenario)
@@ -70,6 +72,7 @@ def test_carp_in_still_air_is_the_forward_throw_behind_the_target():
     assert abs(carp["release_offset_cross_track_ft"]) < CARP_TOLERANCE_FT
 
 
+@pytest.mark.jsbsim
 def test_carp_cli_json(capsys):
     assert main(["carp", str(G12), "--json"]) == 0
     carp = json.loads(capsys.readouterr().out)
@@ -78,6 +81,9 @@ def test_carp_cli_json(capsys):
         assert isinstance(carp[key], float), key
 
 
+@pytest.mark.jsbsim
+@pytest.mark.dask
+@pytest.mark.slow
 def test_montecarlo_same_seed_same_results_whatever_the_workers(tmp_path):
     scenario = load_scenario(G12)
     one = run_montecarlo(scenario, 12, 7, tmp_path / "one", workers=1, progress=False)
@@ -86,6 +92,8 @@ def test_montecarlo_same_seed_same_results_whatever_the_workers(tmp_path):
     assert one[2]["cep_about_target_ft"] == two[2]["cep_about_target_ft"]
 
 
+@pytest.mark.jsbsim
+@pytest.mark.slow
 def test_montecarlo_resume_runs_only_the_missing_samples(tmp_path):
     scenario = load_scenario(G12)
     full = run_montecarlo(scenario, 10, 1, tmp_path / "full", executor="loop", progress=False)[0]["samples"]
@@ -101,6 +109,7 @@ def test_montecarlo_resume_runs_only_the_missing_samples(tmp_path):
         run_montecarlo(scenario, 10, 2, part, resume=True, executor="loop", progress=False)
 
 
+@pytest.mark.jsbsim
 def test_failed_samples_are_recorded_and_the_run_goes_on(tmp_path):
     data = _scenario(**{"uncertainties.deploy_delay_s": {"distribution": "uniform", "low": 0.0, "high": 30.0}})
     scenario = parse_scenario(data, "late-deployments")
@@ -111,6 +120,9 @@ def test_failed_samples_are_recorded_and_the_run_goes_on(tmp_path):
     assert result["failed"] == sum(r["status"] != "ok" for r in rows)
 
 
+@pytest.mark.jsbsim
+@pytest.mark.dask
+@pytest.mark.slow
 def test_montecarlo_cli_outputs(tmp_path, capsys):
     assert main(["montecarlo", str(G12), "--samples", "12", "--seed", "3", "--workers", "2",
                  "--output", str(tmp_path)]) == 0
@@ -181,6 +193,8 @@ def test_unreadable_scenario(capsys, tmp_path):
     assert "is not valid TOML" in capsys.readouterr().err
 
 
+@pytest.mark.dask
+@pytest.mark.slow
 def test_unreachable_scheduler(capsys, tmp_path):
     status = main(["montecarlo", str(G12), "--samples", "2", "--scheduler", "tcp://127.0.0.1:9",
                    "--output", str(tmp_path)])

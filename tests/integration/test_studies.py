@@ -11,6 +11,7 @@ def _rows(path):
         return list(csv.DictReader(handle))
 
 
+@pytest.mark.slow
 def test_validate_writes_report_figures_and_csv(tmp_path, capsys):
     assert main(["validate", "--output", str(tmp_path)]) == 0
     out = capsys.readouterr().out
@@ -38,6 +39,7 @@ def test_altitude_study_closed(tmp_path):
     assert (tmp_path / "altitude-study.png").stat().st_size > 20000
 
 
+@pytest.mark.jsbsim
 def test_altitude_study_trajectory(tmp_path):
     assert main(["altitude-study", "--trajectory", "--output", str(tmp_path), "--weights", "440",
                  "--altitudes", "13000", "--velocities", "250:300:50"]) == 0

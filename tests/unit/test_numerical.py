@@ -31,6 +31,7 @@ def test_numerical_lies_within_the_curve_fits_of_closed(weight, test_canopy):
 DEFAULT_STEPS_TOLERANCE = 3e-4
 
 
+@pytest.mark.slow
 def test_converged_in_steps(test_canopy):
     W, v, h = np.array([200, 440, 820]), np.array([175, 300, 400]), np.array([6000, 13000, 21000])
     coarse = solve_opening(W, v, test_canopy, 0.05, altitude_ft=h, solver="numerical")
