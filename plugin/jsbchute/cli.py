@@ -1,6 +1,7 @@
-"""The ``jsbchute`` command line.
+"""The ``jsbchute`` command line: argparse, the parsing of its strings, printing and exit codes.
 
-Bad input is reported on one line of stderr with exit status 2.
+What each command does is in :mod:`jsbchute.commands`. Bad input is reported
+on one line of stderr with exit status 2.
 """
 
 import argparse
@@ -8,11 +9,27 @@ import json
 import sys
 from pathlib import Path
 
-from .errors import InputError
-from .opening.closed import SOLVERS, solve_opening
-from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
-from .physics.porosity import POROSITY_TABLES, porosity_table
+from . import commands
+from .errors import DropError, InputError
+from .opening.closed import SOLVERS
+from .output.tables import summary_json
+from .output.text import (
+    carp_summary,
+    compare_summary,
+    drop_summary,
+    montecarlo_summary,
+    opening_summary,
+    sensitivity_summary,
+    tables_report,
+    validation_summary,
+)
+from .physics.canopy import HEMISPHERE_DIAMETER_RATIO
+from .physics.porosity import POROSITY_TABLES
+from .studies.sweeps import velocity_range
 from .units import to_default_unit
+
+#: Where a drop's outputs go when no --output is given: a folder named after it.
+DEFAULT_OUTPUT_ROOT = Path("jsbchute-output")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -51,11 +68,12 @@ def _opening_parser(subparsers):
     parser.set_defaults(run=_run_opening)
 
 
-def _porosity(text, weight_lb):
+def _porosity(text):
+    """--porosity: a number, or the name of one of the paper's tables."""
     if text is None:
         raise InputError(f"--porosity is required: a number from 0 to 1/2.2, or one of {', '.join(POROSITY_TABLES)}")
     if text.lower() in POROSITY_TABLES:
-        return porosity_table(text, weight_lb)
+        return text
     try:
         return float(text)
     except ValueError:
@@ -65,11 +83,9 @@ def _porosity(text, weight_lb):
 
 def _run_opening(args):
     if args.cases:
-        from .opening.batch import run_batch
-
         if not args.output:
             raise InputError("--cases needs --output, the CSV file to write")
-        total, ok = run_batch(args.cases, args.output, args.solver)
+        total, ok = commands.opening_batch(args.cases, args.output, args.solver)
         print(f"solved {ok} of {total} cases; wrote {args.output}", file=sys.stderr)
         return 0
     required = {"--weight": args.weight, "--velocity": args.velocity, "--diameter": args.diameter}
@@ -78,23 +94,13 @@ def _run_opening(args):
         missing.append("--altitude (or --sigma)")
     if missing:
         raise InputError(f"missing {', '.join(missing)} (or give --cases FILE --output FILE)")
-    weight = to_default_unit(args.weight, "weight", "weight")
-    velocity = to_default_unit(args.velocity, "velocity", "velocity")
-    diameter = to_default_unit(args.diameter, "length", "diameter")
-    line_length = None if args.line_length is None else to_default_unit(args.line_length, "length", "line_length")
-    altitude = None if args.altitude is None else to_default_unit(args.altitude, "length", "altitude")
-    canopy = Canopy(diameter, args.cd, args.max_diameter_ratio, line_length)
-    porosity = _porosity(args.porosity, weight)
-    solution = solve_opening(weight, velocity, canopy, porosity, sigma=args.sigma, altitude_ft=altitude,
-                             solver=args.solver)
-    from .output.text import opening_record, opening_summary
-
-    inputs = {
-        "weight_lb": weight, "velocity_fps": velocity, "altitude_ft": altitude, "diameter_ft": diameter,
-        "cd": args.cd, "max_diameter_ratio": args.max_diameter_ratio,
-        "line_length_ft": float(canopy.line_length_ft), "porosity": float(solution.porosity),
-    }
-    record = opening_record(solution, inputs)
+    record = commands.opening(
+        to_default_unit(args.weight, "weight", "weight"), to_default_unit(args.velocity, "velocity", "velocity"),
+        to_default_unit(args.diameter, "length", "diameter"), _porosity(args.porosity),
+        altitude_ft=None if args.altitude is None else to_default_unit(args.altitude, "length", "altitude"),
+        sigma=args.sigma, cd=args.cd, max_diameter_ratio=args.max_diameter_ratio,
+        line_length_ft=None if args.line_length is None else to_default_unit(args.line_length, "length", "line_length"),
+        solver=args.solver)
     print(json.dumps(record, indent=2) if args.json else opening_summary(record))
     return 0
 
@@ -110,10 +116,7 @@ def _tables_parser(subparsers):
 
 
 def _run_tables(args):
-    from .output.text import tables_report
-    from .studies.validation import compare_calculated_tables
-
-    print(tables_report(compare_calculated_tables(args.solver)))
+    print(tables_report(commands.tables(args.solver)))
     return 0
 
 
@@ -138,42 +141,27 @@ def _drop_parser(subparsers):
 
 
 def _run_drop(args):
-    from .coupling.drop import Drop
-    from .coupling.scripts import jsbsim_root, list_models
-    from .errors import DropError
-    from .output.tables import summary_json, write_outputs
-    from .output.text import drop_summary
-
     if args.model and args.script:
         raise InputError("give either a run script or --model, not both")
-    if args.model:
-        missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
-                   if value is None]
-        if missing:
-            raise InputError(f"--model needs {' and '.join(missing)}")
-        name = f"{args.model}-{args.altitude}-{args.velocity}".replace(" ", "")
-        output = Path(args.output or Path("jsbchute-output") / name)
-        known = list_models()
-        if args.model not in known:
-            raise InputError(f"model {args.model!r} does not exist under {jsbsim_root() / 'aircraft'}; "
-                             f"models: {', '.join(known)}")
-        drop = Drop.from_options(
-            args.model, to_default_unit(args.altitude, "length", "altitude"),
-            to_default_unit(args.velocity, "velocity", "velocity"), args.heading, args.deploy_delay,
-            directory=output / "jsbsim", solver=args.solver,
-        )
-    else:
-        script = args.script or "scripts/demo.xml"
-        output = Path(args.output or Path("jsbchute-output") / Path(script).stem)
-        drop = Drop(script, solver=args.solver)
     try:
-        result = drop.run()
+        if args.model:
+            missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
+                       if value is None]
+            if missing:
+                raise InputError(f"--model needs {' and '.join(missing)}")
+            name = f"{args.model}-{args.altitude}-{args.velocity}".replace(" ", "")
+            result, paths = commands.drop_release(
+                args.model, to_default_unit(args.altitude, "length", "altitude"),
+                to_default_unit(args.velocity, "velocity", "velocity"), args.output or DEFAULT_OUTPUT_ROOT / name,
+                args.heading, args.deploy_delay, args.solver, plot=not args.no_plot)
+        else:
+            script = args.script or "scripts/demo.xml"
+            result, paths = commands.drop(script, args.output or DEFAULT_OUTPUT_ROOT / Path(script).stem, args.solver,
+                                          plot=not args.no_plot)
     except DropError as error:
-        if error.result is not None:
-            paths = write_outputs(error.result, output, plot=not args.no_plot)
-            print(f"what was simulated is in {paths['history']}", file=sys.stderr)
+        if error.paths:
+            print(f"what was simulated is in {error.paths['history']}", file=sys.stderr)
         raise
-    paths = write_outputs(result, output, plot=not args.no_plot)
     print(summary_json(result) if args.json else drop_summary(result.summary))
     print(f"wrote {', '.join(str(p) for p in paths.values())}", file=sys.stderr)
     return 0
@@ -187,11 +175,12 @@ def _numbers(text, name):
 
 
 def _velocities(text):
+    """--velocities START:STOP:STEP [ft/s], or None for the command's default."""
+    if text is None:
+        return None
     parts = text.split(":")
     if len(parts) != 3:
         raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10")
-    from .studies.sweeps import velocity_range
-
     return velocity_range(*_numbers(",".join(parts), "velocities"))
 
 
@@ -220,7 +209,7 @@ def _study_parsers(subparsers):
         description="Section 9 reproduced: D_pmax 0.70 to 0.68 D_o, C_D 0.7 to 0.8, Table IV against "
         "Table V porosity, on the force and the filling time across snatch velocity.")
     sensitivity.add_argument("--output", default="jsbchute-output/sensitivity", help="output folder")
-    sensitivity.add_argument("--velocities", default="200:450:10", help="START:STOP:STEP [ft/s]")
+    sensitivity.add_argument("--velocities", help="START:STOP:STEP [ft/s] (default 200:450:10)")
     sensitivity.set_defaults(run=_run_sensitivity)
 
     compare = subparsers.add_parser(
@@ -255,45 +244,15 @@ def _mission_parsers(subparsers):
 
 
 def _run_carp(args):
-    from .mission.carp import find_carp
-    from .mission.scenario import load_scenario
-
-    carp = find_carp(load_scenario(args.scenario))
-    if args.json:
-        print(json.dumps(carp, indent=2))
-    else:
-        print(f"computed air release point: {carp['release_latitude_deg']:.6f}, {carp['release_longitude_deg']:.6f}"
-              f"\n  {carp['release_offset_along_track_ft']:+.0f} ft along and {carp['release_offset_cross_track_ft']:+.0f}"
-              f" ft across the track from the drop zone; miss {carp['miss_distance_ft']:.1f} ft after "
-              f"{carp['iterations']} drops ({carp['status']})"
-              f"\n  time of fall {carp['time_of_fall_s']:.1f} s, forward throw {carp['forward_throw_ft']:.0f} ft, "
-              f"drift {carp['drift_ft']:.0f} ft"
-              f"\n  snatch at {carp['snatch_altitude_ft']:.0f} ft, {carp['snatch_velocity_fps']:.0f} ft/s; "
-              f"filling time {carp['filling_time_s']:.2f} s; peak force {carp['peak_force_lbs']:.0f} lb "
-              f"({carp['peak_load_factor_g']:.1f} g)")
+    carp = commands.carp(args.scenario)
+    print(json.dumps(carp, indent=2) if args.json else carp_summary(carp))
     return 0 if carp["status"] == "ok" else 1
 
 
 def _run_montecarlo(args):
-    from .mission.montecarlo import read_samples, run_montecarlo, summary_text, write_kml
-    from .mission.scenario import load_scenario
-    from .output.plots import plot_dispersion
-
-    if args.workers is not None and args.workers < 1:
-        raise InputError(f"--workers = {args.workers}: give at least 1")
-    scenario = load_scenario(args.scenario)
-    paths, carp, result = run_montecarlo(scenario, args.samples, args.seed, args.output, args.scheduler,
-                                         args.resume, args.workers)
-    rows = [r for r in read_samples(paths["samples"]) if int(r["sample"]) < args.samples]
-    directory = paths["samples"].parent
-    paths["summary"] = directory / "summary.json"
-    paths["summary"].write_text(json.dumps({"carp": carp, **result}, indent=2) + "\n")
-    if result["ok"] >= 3:
-        figure = plot_dispersion(rows, result, f"{Path(scenario.path).name}: {result['ok']} drops")
-        paths["plot"] = directory / "dispersion.png"
-        figure.savefig(paths["plot"], dpi=100)
-    paths["kml"] = write_kml(directory / "impacts.kml", scenario, carp, rows, result)
-    print(summary_text(carp, result))
+    carp, result, paths = commands.montecarlo(args.scenario, args.samples, args.output, args.seed, args.scheduler,
+                                              args.resume, args.workers)
+    print(montecarlo_summary(carp, result))
     _report_paths(paths)
     return 0
 
@@ -306,52 +265,43 @@ def _report_paths(paths):
 
 
 def _run_validate(args):
-    from .output.reports import run_validate
-
-    paths = run_validate(args.output)
-    print(paths["report"].read_text().split("## Beyond the paper")[0].strip())
+    _, findings, paths = commands.validate(args.output)
+    print(validation_summary(findings))
     _report_paths(paths)
     return 0
 
 
 def _run_altitude_study(args):
-    from .output.reports import run_altitude_study
-    from .studies.sweeps import check_weights
-
-    weights = check_weights([int(w) if float(w).is_integer() else w for w in _numbers(args.weights, "weights")])
+    weights = _numbers(args.weights, "weights")
     altitudes = _numbers(args.altitudes, "altitudes")
     if not altitudes:
         raise InputError("--altitudes is empty; give altitudes in ft separated by commas")
-    from .physics.atmosphere import ALTITUDE_LIMIT
-
-    for altitude in altitudes:
-        ALTITUDE_LIMIT.check("altitude_ft", altitude)
-    velocities = _velocities(args.velocities or ("150:500:25" if args.trajectory else "150:500:10"))
-    paths = run_altitude_study(args.output, weights, altitudes, velocities, args.trajectory)
+    _, paths = commands.altitude_study(args.output, weights, altitudes, _velocities(args.velocities), args.trajectory)
     _report_paths(paths)
     return 0
 
 
 def _run_sensitivity(args):
-    from .output.reports import run_sensitivity
-
-    paths = run_sensitivity(args.output, _velocities(args.velocities))
-    print("\n".join(line for line in paths["report"].read_text().splitlines() if line.startswith("* ")))
+    changes, paths = commands.sensitivity(args.output, _velocities(args.velocities))
+    print(sensitivity_summary(changes))
     _report_paths(paths)
     return 0
 
 
 def _run_compare(args):
-    from .output.reports import run_compare
-
-    paths = run_compare(args.output, args.ramp_time)
-    print("\n".join(line for line in paths["report"].read_text().splitlines() if line.startswith("| all")))
+    statistics, paths = commands.compare(args.output, args.ramp_time)
+    print(compare_summary(statistics))
     _report_paths(paths)
     return 0
 
 
 def build_parser():
-    """The ``jsbchute`` argument parser with all subcommands."""
+    """The ``jsbchute`` argument parser with all subcommands.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     parser = _Parser(prog="jsbchute", description="Parachute opening dynamics for JSBSim trajectories.")
     subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _opening_parser(subparsers)
@@ -363,7 +313,19 @@ def build_parser():
 
 
 def main(argv=None):
-    """Run the command line; returns the exit status."""
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        The exit status: 0, 1 for a CARP that did not converge, 2 for bad
+        input, 130 when interrupted.
+    """
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)

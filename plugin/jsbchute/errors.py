@@ -1,5 +1,12 @@
-"""Input limits and the error raised when an input is outside them."""
+"""Input limits and the errors raised when an input is outside them.
 
+A :class:`Limit` is declared once per input and gives everything about it:
+the check of a scalar or an array (:meth:`Limit.check`), the check of one
+number read from a file or a command line (:meth:`Limit.check_number`), the
+message, and the mask of bad rows of a batch (:meth:`Limit.violated`).
+"""
+
+import numbers
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,27 +24,31 @@ class DropError(InputError):
     """A drop that could not be set up or did not reach snatch.
 
     ``status`` is the drop's :class:`~jsbchute.coupling.drop.Status` (None when
-    the drop could not be set up at all) and ``result`` what was simulated.
+    the drop could not be set up at all), ``result`` what was simulated, and
+    ``paths`` the files a command wrote of it (empty until one does).
     """
 
     def __init__(self, message, result=None, status=None):
         super().__init__(message)
         self.result = result
         self.status = status
+        self.paths = {}
 
 
 @dataclass(frozen=True)
 class Limit:
-    """The accepted range of one input.
+    """The accepted range of one input, or its accepted values (:meth:`one_of`).
 
     Parameters
     ----------
     low, high : float
-        Bounds; ``-np.inf``/``np.inf`` for an open side.
+        Bounds [in ``unit``]; ``-np.inf``/``np.inf`` for an open side.
     unit : str
         Unit shown after the numbers in messages.
     low_inclusive, high_inclusive : bool
         Whether the bounds themselves are accepted.
+    values : tuple of float, optional
+        The only values accepted, if the input takes one of a few numbers.
     """
 
     low: float
@@ -45,33 +56,141 @@ class Limit:
     unit: str = ""
     low_inclusive: bool = True
     high_inclusive: bool = True
+    values: tuple = ()
+
+    @classmethod
+    def one_of(cls, values, unit=""):
+        """A limit accepting exactly ``values``, such as the paper's test weights.
+
+        Parameters
+        ----------
+        values : sequence of float
+            The accepted values [in ``unit``].
+        unit : str
+            Unit shown after the numbers in messages.
+
+        Returns
+        -------
+        Limit
+
+        Examples
+        --------
+        >>> Limit.one_of((200, 440, 820), "lb").message("weight group", 300)
+        'weight group 300 lb does not exist; accepted: 200, 440, 820 lb'
+        """
+        return cls(min(values), max(values), unit, values=tuple(values))
+
+    @property
+    def _suffix(self):
+        return f" {self.unit}" if self.unit else ""
 
     def violated(self, array):
-        """Boolean mask of the values outside the range (NaN is outside)."""
+        """Mask of the values that are not accepted (NaN never is).
+
+        Parameters
+        ----------
+        array : array_like of float
+            Values [in ``unit``].
+
+        Returns
+        -------
+        numpy.ndarray of bool
+            True where the value is outside the range (or not one of the values).
+        """
         array = np.asarray(array, dtype=float)
         too_low = array < self.low if self.low_inclusive else array <= self.low
         too_high = array > self.high if self.high_inclusive else array >= self.high
-        return too_low | too_high | np.isnan(array)
+        bad = too_low | too_high | np.isnan(array)
+        if self.values:
+            bad |= ~np.isin(array, self.values)
+        return bad
 
     def describe(self):
-        """The range as text, for example ``(0, inf) lb``."""
+        """What is accepted, as text.
+
+        Returns
+        -------
+        str
+            The range, for example ``(0, inf) lb``, or the values, ``200, 440, 820 lb``.
+        """
+        if self.values:
+            return ", ".join(f"{value:g}" for value in self.values) + self._suffix
         left = "[" if self.low_inclusive and np.isfinite(self.low) else "("
         right = "]" if self.high_inclusive and np.isfinite(self.high) else ")"
-        suffix = f" {self.unit}" if self.unit else ""
-        return f"{left}{self.low:g}, {self.high:g}{right}{suffix}"
+        return f"{left}{self.low:g}, {self.high:g}{right}{self._suffix}"
 
     def message(self, name, value):
-        """The error message for ``name = value``."""
-        suffix = f" {self.unit}" if self.unit else ""
-        return f"{name} = {value:g}{suffix} is outside the accepted range {self.describe()}"
+        """The error message for ``name = value``.
+
+        Parameters
+        ----------
+        name : str
+            The input's name.
+        value : float
+            The value refused [in ``unit``].
+
+        Returns
+        -------
+        str
+        """
+        if self.values:
+            return f"{name} {value:g}{self._suffix} does not exist; accepted: {self.describe()}"
+        return f"{name} = {value:g}{self._suffix} is outside the accepted range {self.describe()}"
 
     def check(self, name, value):
-        """Return ``value`` as a float array, or raise :class:`InputError`."""
+        """Check a scalar or an array.
+
+        Parameters
+        ----------
+        name : str
+            The input's name, for the message.
+        value : array_like of float
+            Values [in ``unit``].
+
+        Returns
+        -------
+        numpy.ndarray of float
+            ``value`` as a float array.
+
+        Raises
+        ------
+        InputError
+            Naming the first value that is not accepted.
+        """
         array = np.asarray(value, dtype=float)
         bad = self.violated(array)
         if np.any(bad):
             raise InputError(self.message(name, float(array[bad].flat[0] if array.ndim else array)))
         return array
+
+    def check_number(self, name, value):
+        """Check one number as read from a file or a command line, such as a scenario's key.
+
+        Parameters
+        ----------
+        name : str
+            Where the value comes from, for the message, e.g. ``"aircraft.altitude_ft"``.
+        value : object
+            The value as read; anything but a real number (text, a boolean) is refused.
+
+        Returns
+        -------
+        float
+            ``value`` [in ``unit``].
+
+        Raises
+        ------
+        InputError
+            If ``value`` is not a real number or is not accepted.
+
+        Examples
+        --------
+        >>> Limit(0.0, 360.0, "deg").check_number("aircraft.heading_deg", 90)
+        90.0
+        """
+        if isinstance(value, bool) or not isinstance(value, numbers.Real):
+            raise InputError(f"{name} = {value!r} must be a number")
+        return float(self.check(name, value))
 
 
 def check_range(name, value, low, high, unit="", low_inclusive=True, high_inclusive=True):

@@ -1,6 +1,6 @@
-"""Airdrop mission analysis: the computed air release point and Monte Carlo dispersion.
+"""The drops of a mission: the scenario's drop, the computed air release point, sampled drops.
 
-Every drop here is a JSBSim-coupled drop (:class:`jsbchute.drop.Drop`) of the
+Every drop here is a JSBSim-coupled drop (:class:`jsbchute.coupling.drop.Drop`) of the
 scenario's model, released level at the scenario's altitude, airspeed and
 heading over ground at the drop zone's elevation, in the scenario's wind.
 
@@ -22,9 +22,11 @@ from .scenario import TURBULENCE
 #: WGS84 semi-major axis [ft] and first eccentricity squared.
 _WGS84_A_FT = 6378137.0 / 0.3048
 _WGS84_E2 = 6.69437999014e-3
+#: The CARP is found when the nominal drop lands this close to the target [ft], in at most this many drops.
 CARP_TOLERANCE_FT = 5.0
 CARP_MAX_ITERATIONS = 8
 
+#: The uncertain inputs a sample draws, and the columns of ``samples.csv``.
 SAMPLE_INPUTS = ("wind_speed_kt", "wind_direction_deg", "release_time_s", "deploy_delay_s", "cd", "porosity")
 SAMPLE_COLUMNS = (
     "sample", "status", "impact_latitude_deg", "impact_longitude_deg", "impact_north_ft", "impact_east_ft",
@@ -43,14 +45,40 @@ def _radii_ft(latitude_deg):
 
 
 def local_offset_ft(lat0, lon0, lat1, lon1):
-    """(north, east) [ft] of point 1 from point 0, on the local tangent plane at point 0."""
+    """Where point 1 is from point 0, on the local tangent plane at point 0 (WGS84).
+
+    Parameters
+    ----------
+    lat0, lon0 : float
+        Point 0 [deg].
+    lat1, lon1 : float
+        Point 1 [deg].
+
+    Returns
+    -------
+    tuple of float
+        North and east [ft] of point 1 from point 0.
+    """
     meridian, prime_vertical = _radii_ft(lat0)
     return (math.radians(lat1 - lat0) * meridian,
             math.radians(lon1 - lon0) * prime_vertical * math.cos(math.radians(lat0)))
 
 
 def offset_position(lat, lon, north_ft, east_ft):
-    """The point ``north_ft``, ``east_ft`` from (lat, lon) [deg]."""
+    """The point at an offset from (lat, lon), on the local tangent plane there (WGS84).
+
+    Parameters
+    ----------
+    lat, lon : float
+        The origin [deg].
+    north_ft, east_ft : float
+        The offset [ft].
+
+    Returns
+    -------
+    tuple of float
+        Latitude and longitude [deg] of the point.
+    """
     meridian, prime_vertical = _radii_ft(lat)
     return (lat + math.degrees(north_ft / meridian),
             lon + math.degrees(east_ft / (prime_vertical * math.cos(math.radians(lat)))))
@@ -63,10 +91,12 @@ def _track_axes(heading_deg):
 
 
 def _drop(scenario, latitude, longitude, directory, inputs=None, still_air=False, seed=None):
-    """One JSBSim drop of the scenario from (latitude, longitude); ``inputs`` are a sample's.
+    """One JSBSim drop of the scenario released at (latitude, longitude) [deg]; a DropResult.
 
-    Turbulence is on when a ``seed`` is given (a sample); the nominal drops of
-    the CARP fly the mean wind.
+    ``inputs`` are a sample's (:func:`sample_inputs`); its run script is
+    written to ``directory``. Turbulence is on when a ``seed`` is given (a
+    sample); the nominal drops of the CARP fly the mean wind, or none with
+    ``still_air``.
     """
     inputs = inputs or {}
     properties = {}
@@ -104,10 +134,24 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
     Starting over the drop zone, each iteration moves the release point by the
     miss of the last drop, until the miss is within ``tolerance_ft``.
 
-    Returns a dict with the release point, its offsets from the drop zone along
-    and across the track, the miss, the time of fall, the forward throw (the
-    still-air travel along the track) and the drift (what the wind adds), the
-    snatch conditions and the opening.
+    Parameters
+    ----------
+    scenario : jsbchute.mission.scenario.Scenario
+        The mission.
+    tolerance_ft : float
+        Miss accepted [ft].
+    max_iterations : int
+        Drops flown at most.
+
+    Returns
+    -------
+    dict
+        ``status`` (``"ok"``, or why not), the release point [deg], its offsets
+        from the drop zone along and across the track [ft], the miss [ft] and its
+        history, the drops flown, the time of fall [s], the forward throw (the
+        still-air travel along the track) and the drift (what the wind adds) [ft],
+        the drop zone [deg], the snatch conditions and the opening (the drop
+        summary's keys and units).
     """
     dz = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)
     release = dz
@@ -149,7 +193,23 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
 
 
 def sample_inputs(scenario, seed, index):
-    """The sampled inputs of sample ``index`` and its turbulence seed."""
+    """The sampled inputs of one Monte Carlo sample, drawn from the seed and its index alone.
+
+    Parameters
+    ----------
+    scenario : jsbchute.mission.scenario.Scenario
+        The mission and its uncertainties.
+    seed : int
+        The run's seed.
+    index : int
+        The sample's number.
+
+    Returns
+    -------
+    tuple
+        The inputs (name in :data:`SAMPLE_INPUTS` -> value, in the scenario's
+        units: kt, deg, s, C_D, porosity) and the JSBSim turbulence seed (int).
+    """
     rng = np.random.default_rng([seed, index])
     inputs = {name: scenario.uncertainties[name].sample(rng) for name in SAMPLE_INPUTS
               if name in scenario.uncertainties}
@@ -157,7 +217,30 @@ def sample_inputs(scenario, seed, index):
 
 
 def run_sample(scenario, carp, seed, index, directory):
-    """One Monte Carlo drop from the CARP with sampled inputs; a row of :data:`SAMPLE_COLUMNS`."""
+    """One Monte Carlo drop from the CARP with sampled inputs.
+
+    A drop that fails (it never opens, JSBSim gives up) is a row with its
+    reason in ``status``, not an exception.
+
+    Parameters
+    ----------
+    scenario : jsbchute.mission.scenario.Scenario
+        The mission.
+    carp : dict
+        From :func:`find_carp`.
+    seed : int
+        The run's seed.
+    index : int
+        The sample's number.
+    directory : Path
+        Where the drop's run script is written.
+
+    Returns
+    -------
+    dict
+        A row of :data:`SAMPLE_COLUMNS` (impact [deg] and [ft] from the target,
+        peak force [lb] and [g], times [s], snatch conditions, sampled inputs).
+    """
     inputs, turbulence_seed = sample_inputs(scenario, seed, index)
     along, _ = _track_axes(scenario.heading_deg)
     shift = scenario.true_airspeed_fps * inputs.get("release_time_s", 0.0)
@@ -194,54 +277,23 @@ def run_sample(scenario, carp, seed, index, directory):
 
 
 def run_samples(scenario, carp, seed, indices):
-    """Run a chunk of samples (the unit of work sent to a Dask worker)."""
+    """Run a chunk of samples: the unit of work sent to a Dask worker.
+
+    Parameters
+    ----------
+    scenario : jsbchute.mission.scenario.Scenario
+        The mission.
+    carp : dict
+        From :func:`find_carp`.
+    seed : int
+        The run's seed.
+    indices : sequence of int
+        The samples' numbers.
+
+    Returns
+    -------
+    list of dict
+        One :func:`run_sample` row per index, in order.
+    """
     with tempfile.TemporaryDirectory(prefix="jsbchute-mc-") as scratch:
         return [run_sample(scenario, carp, seed, int(i), Path(scratch) / "drop") for i in indices]
-
-
-def impact_arrays(rows):
-    """North and east [ft] of the finished samples' impacts, and their forces and filling times."""
-    ok = [r for r in rows if r["status"] == "ok"]
-    return tuple(np.array([float(r[key]) for r in ok]) for key in
-                 ("impact_north_ft", "impact_east_ft", "peak_force_lbs", "filling_time_s"))
-
-
-def dispersion(rows):
-    """Circular error probable, dispersion ellipses and percentiles of the finished samples."""
-    north, east, force, filling = impact_arrays(rows)
-    failures = len(rows) - len(north)
-    if len(north) < 3:
-        return {"samples": len(rows), "ok": len(north), "failed": failures}
-    centre = (float(north.mean()), float(east.mean()))
-    covariance = np.cov(np.vstack([east, north]))
-    eigenvalues, eigenvectors = np.linalg.eigh(covariance)
-    major = eigenvectors[:, 1]
-    ellipses = {}
-    for probability in (0.50, 0.95):
-        scale = math.sqrt(-2.0 * math.log(1.0 - probability))
-        ellipses[f"{probability:.0%}"] = {
-            "semi_major_ft": float(scale * math.sqrt(max(eigenvalues[1], 0.0))),
-            "semi_minor_ft": float(scale * math.sqrt(max(eigenvalues[0], 0.0))),
-            "major_axis_bearing_deg": float(math.degrees(math.atan2(major[0], major[1])) % 180.0),
-        }
-    return {
-        "samples": len(rows), "ok": len(north), "failed": failures,
-        "mean_point_of_impact_north_ft": centre[0], "mean_point_of_impact_east_ft": centre[1],
-        "cep_about_target_ft": float(np.median(np.hypot(north, east))),
-        "cep_about_mean_point_ft": float(np.median(np.hypot(north - centre[0], east - centre[1]))),
-        "ellipses": ellipses,
-        "peak_force_percentiles_lbs": {f"p{p}": float(np.percentile(force, p)) for p in (5, 50, 95, 99)},
-        "filling_time_percentiles_s": {f"p{p}": float(np.percentile(filling, p)) for p in (5, 50, 95, 99)},
-    }
-
-
-def ellipse_points(ellipse, centre_north_ft, centre_east_ft, points=72):
-    """(north, east) [ft] around a dispersion ellipse."""
-    bearing = math.radians(ellipse["major_axis_bearing_deg"])
-    angle = np.linspace(0.0, 2 * np.pi, points)
-    u = ellipse["semi_major_ft"] * np.cos(angle)
-    v = ellipse["semi_minor_ft"] * np.sin(angle)
-    # Major axis along the bearing (from north, clockwise); minor axis 90 degrees to it.
-    north = centre_north_ft + u * math.cos(bearing) - v * math.sin(bearing)
-    east = centre_east_ft + u * math.sin(bearing) + v * math.cos(bearing)
-    return north, east

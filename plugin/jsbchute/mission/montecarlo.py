@@ -14,21 +14,57 @@ import os
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
-from ..errors import InputError
-from ..output.tables import RowWriter
-from ..studies.sweeps import prepare_output
-from .carp import SAMPLE_COLUMNS, dispersion, find_carp, run_samples
+import numpy as np
+
+from ..errors import InputError, Limit
+from ..output.tables import RowWriter, prepare_output, write_json
+from .carp import SAMPLE_COLUMNS, find_carp, run_samples
+from .dispersion import dispersion
 
 #: Samples per Dask task: large enough to hide the scheduling, small enough to balance.
 CHUNK_SAMPLES = 10
+#: At least one sample and one worker.
+COUNT_LIMIT = Limit(1, np.inf)
 
 
 def read_samples(path):
-    """Rows already in ``path`` (empty if it does not exist)."""
+    """The rows already in a ``samples.csv``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    list of dict
+        Its rows as written (strings by column), in the file's order; empty if
+        the file does not exist.
+    """
     if not Path(path).is_file():
         return []
     with open(path, newline="") as handle:
         return list(csv.DictReader(handle))
+
+
+def finished_samples(path, samples):
+    """The rows of the first ``samples`` samples in a ``samples.csv``, by sample number.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    samples : int
+        How many samples the run has (a file may hold more, from a longer run).
+
+    Returns
+    -------
+    list of dict
+        The rows of samples 0 to ``samples`` - 1 that are in the file, sorted.
+    """
+    rows = [r for r in read_samples(path) if int(r["sample"]) < samples]
+    rows.sort(key=lambda r: int(r["sample"]))
+    return rows
 
 
 def _chunks(indices, size):
@@ -55,13 +91,48 @@ def _dask_client(scheduler, workers):
 
 def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False, workers=None, progress=True,
                    executor="dask"):
-    """Run ``samples`` drops of ``scenario``; returns (paths, carp, dispersion).
+    """Fly the sampled drops of a scenario from its CARP, appending each to ``samples.csv``.
 
-    ``executor="loop"`` runs the same chunks in this process without Dask (the
-    benchmark's baseline).
+    Parameters
+    ----------
+    scenario : jsbchute.mission.scenario.Scenario
+        The mission.
+    samples : int
+        Number of drops.
+    seed : int
+        Seed of the sampled inputs.
+    output : str or Path
+        Folder of ``samples.csv`` and ``run.json`` (the seed and the CARP, for ``resume``).
+    scheduler : str, optional
+        Address of a Dask scheduler; default an embedded local cluster.
+    resume : bool
+        Run only the samples missing from ``output`` (with the CARP found before).
+    workers : int, optional
+        Workers of the embedded cluster; default one per core.
+    progress : bool
+        Show a progress bar.
+    executor : {"dask", "loop"}
+        ``"loop"`` runs the same chunks in this process without Dask (the benchmark's baseline).
+
+    Returns
+    -------
+    tuple
+        The paths written (dict: ``samples``, ``run``), the CARP (dict, see
+        :func:`~jsbchute.mission.carp.find_carp`) and the dispersion of the first
+        ``samples`` samples (dict, see :func:`~jsbchute.mission.dispersion.dispersion`).
+
+    Raises
+    ------
+    InputError
+        For a bad count, an output that holds samples without ``resume``, a
+        resume with another seed, a CARP that does not converge, or a scheduler
+        that cannot be reached.
     """
-    if not isinstance(samples, int) or samples < 1:
-        raise InputError(f"--samples = {samples!r}: give a whole number of samples, at least 1")
+    if isinstance(samples, bool) or not isinstance(samples, int):
+        raise InputError(f"samples = {samples!r}: give a whole number of samples")
+    COUNT_LIMIT.check_number("samples", samples)
+    if workers is not None:
+        COUNT_LIMIT.check_number("workers", workers)
     directory = prepare_output(output)
     # Reach the cluster first: an unreachable scheduler fails before any drop runs.
     with nullcontext() if executor == "loop" else _dask_client(scheduler, workers) as client:
@@ -71,7 +142,6 @@ def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False
 def _montecarlo(scenario, samples, seed, directory, resume, progress, client):
     paths = {"samples": directory / "samples.csv", "run": directory / "run.json"}
     done = read_samples(paths["samples"])
-    run_record = {"scenario": scenario.path, "seed": seed}
     if done and not resume:
         raise InputError(f"{paths['samples']} already holds {len(done)} samples; give --resume to add the "
                          "missing ones, or another --output")
@@ -85,15 +155,12 @@ def _montecarlo(scenario, samples, seed, directory, resume, progress, client):
         carp = find_carp(scenario)
         if carp["status"] != "ok":
             raise InputError(f"the computed air release point {carp['status']}")
-    paths["run"].write_text(json.dumps({**run_record, "carp": carp}, indent=2) + "\n")
+    write_json(paths["run"], {"scenario": scenario.path, "seed": seed, "carp": carp})
     finished = {int(row["sample"]) for row in done}
     missing = [i for i in range(samples) if i not in finished]
     with RowWriter(paths["samples"], SAMPLE_COLUMNS, digits=10, append=bool(done)) as writer:
         _run(scenario, carp, seed, missing, writer, progress, client)
-    rows = [r for r in read_samples(paths["samples"]) if int(r["sample"]) < samples]
-    rows.sort(key=lambda r: int(r["sample"]))
-    result = dispersion(rows)
-    return paths, carp, result
+    return paths, carp, dispersion(finished_samples(paths["samples"], samples))
 
 
 def _run(scenario, carp, seed, missing, writer, progress, client):
@@ -125,62 +192,3 @@ def _run(scenario, carp, seed, missing, writer, progress, client):
             take(future.result())
     finally:
         bar.close()
-
-
-def write_kml(path, scenario, carp, rows, result):
-    """Impact points, the target, the release point and the dispersion ellipses as KML."""
-    import xml.etree.ElementTree as ET
-
-    from .carp import ellipse_points, offset_position
-
-    kml = ET.Element("kml", xmlns="http://www.opengis.net/kml/2.2")
-    document = ET.SubElement(kml, "Document")
-    ET.SubElement(document, "name").text = f"jsbchute Monte Carlo: {Path(scenario.path).name}"
-
-    def placemark(name, latitude, longitude, folder=document):
-        mark = ET.SubElement(folder, "Placemark")
-        ET.SubElement(mark, "name").text = name
-        point = ET.SubElement(mark, "Point")
-        ET.SubElement(point, "coordinates").text = f"{longitude:.8f},{latitude:.8f},0"
-
-    placemark("drop zone (target)", scenario.dz_latitude_deg, scenario.dz_longitude_deg)
-    placemark("computed air release point", carp["release_latitude_deg"], carp["release_longitude_deg"])
-    impacts = ET.SubElement(document, "Folder")
-    ET.SubElement(impacts, "name").text = "impact points"
-    for row in rows:
-        if row["status"] == "ok":
-            placemark(f"sample {row['sample']}: {float(row['peak_force_lbs']):.0f} lb",
-                      float(row["impact_latitude_deg"]), float(row["impact_longitude_deg"]), impacts)
-    for label, ellipse in result.get("ellipses", {}).items():
-        north, east = ellipse_points(ellipse, result["mean_point_of_impact_north_ft"],
-                                     result["mean_point_of_impact_east_ft"])
-        mark = ET.SubElement(document, "Placemark")
-        ET.SubElement(mark, "name").text = f"{label} dispersion ellipse"
-        line = ET.SubElement(mark, "LineString")
-        points = [offset_position(scenario.dz_latitude_deg, scenario.dz_longitude_deg, n, e)
-                  for n, e in zip(north, east)]
-        ET.SubElement(line, "coordinates").text = " ".join(f"{lon:.8f},{lat:.8f},0" for lat, lon in points)
-    ET.ElementTree(kml).write(path, xml_declaration=True, encoding="utf-8")
-    return path
-
-
-def summary_text(carp, result):
-    """A readable summary of a Monte Carlo run."""
-    lines = [(f"computed air release point: {carp['release_latitude_deg']:.6f}, {carp['release_longitude_deg']:.6f} "
-             f"({carp['release_offset_along_track_ft']:+.0f} ft along, {carp['release_offset_cross_track_ft']:+.0f} ft "
-             "across the track from the drop zone)"),
-             f"samples: {result['samples']}, ok {result['ok']}, failed {result['failed']}"]
-    if "cep_about_target_ft" in result:
-        lines += [
-            (f"mean point of impact: {result['mean_point_of_impact_north_ft']:+.0f} ft north, "
-            f"{result['mean_point_of_impact_east_ft']:+.0f} ft east of the target"),
-            (f"CEP about the target {result['cep_about_target_ft']:.0f} ft, about the mean point "
-            f"{result['cep_about_mean_point_ft']:.0f} ft"),
-        ]
-        for label, e in result["ellipses"].items():
-            lines.append(f"{label} ellipse: {e['semi_major_ft']:.0f} x {e['semi_minor_ft']:.0f} ft (semi-axes), "
-                         f"major axis toward {e['major_axis_bearing_deg']:.0f} deg")
-        p = result["peak_force_percentiles_lbs"]
-        lines.append(f"peak force: median {p['p50']:.0f} lb, 95th percentile {p['p95']:.0f} lb, "
-                     f"99th {p['p99']:.0f} lb")
-    return "\n".join(lines)

@@ -45,7 +45,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
+from ..coupling.scripts import list_models
+from ..errors import InputError, Limit
+from ..physics.atmosphere import density_ratio
+from ..physics.porosity import MAX_POROSITY
+from ..units import registry
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -65,13 +69,50 @@ REQUIRED_SECTIONS = ("drop_zone", "aircraft", "load", "deployment")
 TURBULENCE = {"none": (0, 0.0), "light": (3, 15.0), "moderate": (4, 30.0), "severe": (6, 45.0)}
 #: Distributions and their parameters.
 DISTRIBUTIONS = {"normal": ("mean", "sd"), "uniform": ("low", "high"), "triangular": ("low", "mode", "high")}
+#: The accepted range of each number of a scenario, by key (a wind profile's
+#: points take those of the constant wind's keys).
+LIMITS = {
+    "drop_zone.latitude_deg": Limit(-89.0, 89.0, "deg"),
+    "drop_zone.longitude_deg": Limit(-180.0, 180.0, "deg"),
+    "drop_zone.elevation_ft": Limit(-1000.0, 20000.0, "ft"),
+    "aircraft.altitude_ft": Limit(-1000.0, 60000.0, "ft"),
+    "aircraft.true_airspeed_kt": Limit(1.0, 600.0, "kt"),
+    "aircraft.indicated_airspeed_kt": Limit(1.0, 600.0, "kt"),
+    "aircraft.heading_deg": Limit(0.0, 360.0, "deg"),
+    "deployment.static_line_ft": Limit(0.0, 500.0, "ft"),
+    "deployment.delay_s": Limit(0.0, 600.0, "s"),
+    "wind.speed_kt": Limit(0.0, 200.0, "kt"),
+    "wind.from_deg": Limit(0.0, 360.0, "deg"),
+}
+#: Any finite number: a profile point's altitude, a distribution's parameters.
+FINITE = Limit(-np.inf, np.inf, low_inclusive=False, high_inclusive=False)
+#: The range every sample of an uncertain C_D or porosity must stay in.
+SAMPLED_LIMITS = {"cd": Limit(0.05, 3.0), "porosity": Limit(0.0, MAX_POROSITY)}
+#: The spread of a normal distribution.
+SD_LIMIT = Limit(0.0, np.inf, low_inclusive=False)
+#: The least height of the release above the drop zone [ft].
+MIN_RELEASE_HEIGHT_FT = 100.0
 
 
 def knots_to_fps(value):
-    """A speed in knots, in ft/s (Pint)."""
-    from ..units import registry
+    """A speed in knots, in ft/s (Pint).
 
+    Parameters
+    ----------
+    value : float
+        Speed [kt].
+
+    Returns
+    -------
+    float
+        Speed [ft/s].
+    """
     return float(registry().Quantity(value, "knot").to("ft/s").magnitude)
+
+
+def _checked(key, value):
+    """``value`` of the scenario's ``key`` (``"section.name"``), checked against its limit."""
+    return LIMITS[key].check_number(key, value)
 
 
 @dataclass(frozen=True)
@@ -83,6 +124,19 @@ class Distribution:
 
     @classmethod
     def parse(cls, key, table):
+        """Check the table of ``uncertainties.KEY``.
+
+        Parameters
+        ----------
+        key : str
+            The uncertain input (``"cd"``, ``"wind_speed_kt"``, ...).
+        table : dict
+            ``distribution`` and its parameters, in the input's units.
+
+        Returns
+        -------
+        Distribution
+        """
         if not isinstance(table, dict) or "distribution" not in table:
             raise InputError(f"uncertainties.{key}: give a table with 'distribution' "
                              f"({', '.join(DISTRIBUTIONS)}) and its parameters")
@@ -97,9 +151,10 @@ class Distribution:
             raise InputError(f"uncertainties.{key}: a {kind} distribution takes {', '.join(names)}"
                              + (f"; missing {', '.join(missing)}" if missing else "")
                              + (f"; unknown {', '.join(sorted(extra))}" if extra else ""))
-        values = tuple(_number(f"uncertainties.{key}.{n}", table[n]) for n in names)
-        if kind == "normal" and not values[1] > 0:
-            raise InputError(f"uncertainties.{key}.sd = {values[1]:g} is impossible; it must be > 0")
+        values = tuple(FINITE.check_number(f"uncertainties.{key}.{n}", table[n]) for n in names)
+        if kind == "normal" and SD_LIMIT.violated(values[1]):
+            raise InputError(f"uncertainties.{key}.sd = {values[1]:g} is impossible; it must be in "
+                             f"{SD_LIMIT.describe()}")
         if kind == "uniform" and not values[0] < values[1]:
             raise InputError(f"uncertainties.{key}: low = {values[0]:g} must be below high = {values[1]:g}")
         if kind == "triangular" and not (values[0] <= values[1] <= values[2] and values[0] < values[2]):
@@ -107,6 +162,7 @@ class Distribution:
         return cls(kind, values)
 
     def sample(self, rng):
+        """One draw from ``rng`` (a :class:`numpy.random.Generator`), in the input's units."""
         if self.kind == "normal":
             return float(rng.normal(*self.parameters))
         if self.kind == "uniform":
@@ -114,7 +170,7 @@ class Distribution:
         return float(rng.triangular(*self.parameters))
 
     def bounds(self):
-        """The range a sample can take (normal: +-6 sd)."""
+        """The range a sample can take (normal: +-6 sd), as (low, high) in the input's units."""
         if self.kind == "normal":
             mean, sd = self.parameters
             return mean - 6 * sd, mean + 6 * sd
@@ -132,16 +188,44 @@ class WindProfile:
 
     @classmethod
     def from_speed_and_direction(cls, altitude_ft, speed_fps, from_deg):
-        """From speeds [ft/s] and the directions the wind blows from [deg]."""
+        """A profile from speeds and the directions the wind blows from.
+
+        Parameters
+        ----------
+        altitude_ft : sequence of float
+            Altitudes above sea level [ft], increasing.
+        speed_fps : sequence of float
+            Wind speeds there [ft/s].
+        from_deg : sequence of float
+            Directions the wind blows from there [deg].
+
+        Returns
+        -------
+        WindProfile
+        """
         radians = np.radians(from_deg)
         speed = np.asarray(speed_fps, dtype=float)
         return cls(tuple(altitude_ft), tuple(-speed * np.cos(radians)), tuple(-speed * np.sin(radians)))
 
     def at(self, altitude_ft, speed_change_fps=0.0, direction_change_deg=0.0):
-        """(north, east) wind [ft/s] at ``altitude_ft``, held constant beyond the table's ends.
+        """The wind at an altitude, held constant beyond the table's ends.
 
         The wind vector is interpolated (so that 350 and 10 degrees meet at 0),
         then turned by ``direction_change_deg`` and lengthened by ``speed_change_fps``.
+
+        Parameters
+        ----------
+        altitude_ft : float
+            Altitude above sea level [ft].
+        speed_change_fps : float
+            Added to the wind speed [ft/s].
+        direction_change_deg : float
+            Added to the direction [deg].
+
+        Returns
+        -------
+        tuple of float
+            North and east components of the wind [ft/s].
         """
         north = float(np.interp(altitude_ft, self.altitude_ft, self.north_fps))
         east = float(np.interp(altitude_ft, self.altitude_ft, self.east_fps))
@@ -173,27 +257,12 @@ class Scenario:
     uncertainties: dict = field(default_factory=dict)
 
 
-def _number(key, value):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise InputError(f"{key} = {value!r} must be a number")
-    return float(value)
-
-
-def _in_range(key, value, low, high, unit=""):
-    value = _number(key, value)
-    if not low <= value <= high:
-        raise InputError(f"{key} = {value:g} is outside the accepted range [{low:g}, {high:g}] {unit}".rstrip())
-    return value
-
-
 def _true_airspeed(aircraft, altitude_ft):
     given = [k for k in ("true_airspeed_kt", "indicated_airspeed_kt") if k in aircraft]
     if len(given) != 1:
         raise InputError("aircraft: give exactly one of true_airspeed_kt and indicated_airspeed_kt")
-    speed = knots_to_fps(_in_range(f"aircraft.{given[0]}", aircraft[given[0]], 1.0, 600.0, "kt"))
+    speed = knots_to_fps(_checked(f"aircraft.{given[0]}", aircraft[given[0]]))
     if given[0] == "indicated_airspeed_kt":
-        from ..physics.atmosphere import density_ratio
-
         # Indicated (equivalent, incompressible at drop speeds) to true: divide by sqrt(sigma).
         speed /= math.sqrt(float(density_ratio(altitude_ft)))
     return speed
@@ -210,21 +279,37 @@ def _wind(table, dz_elevation_ft):
         for i, point in enumerate(profile):
             if not isinstance(point, dict) or set(point) != {"altitude_ft", "speed_kt", "from_deg"}:
                 raise InputError(f"wind.profile[{i}]: give exactly altitude_ft, speed_kt and from_deg")
-            points.append((_number(f"wind.profile[{i}].altitude_ft", point["altitude_ft"]),
-                           knots_to_fps(_in_range(f"wind.profile[{i}].speed_kt", point["speed_kt"], 0.0, 200.0, "kt")),
-                           _in_range(f"wind.profile[{i}].from_deg", point["from_deg"], 0.0, 360.0, "deg")))
+            name = f"wind.profile[{i}]"
+            points.append((FINITE.check_number(f"{name}.altitude_ft", point["altitude_ft"]),
+                           knots_to_fps(LIMITS["wind.speed_kt"].check_number(f"{name}.speed_kt", point["speed_kt"])),
+                           LIMITS["wind.from_deg"].check_number(f"{name}.from_deg", point["from_deg"])))
         altitudes = [p[0] for p in points]
         if any(b <= a for a, b in itertools.pairwise(altitudes)):
             raise InputError("wind.profile: altitude_ft must increase strictly from one point to the next "
                              f"(got {', '.join(f'{a:g}' for a in altitudes)})")
         return WindProfile.from_speed_and_direction(*zip(*points))
-    speed = knots_to_fps(_in_range("wind.speed_kt", table.get("speed_kt", 0.0), 0.0, 200.0, "kt"))
-    direction = _in_range("wind.from_deg", table.get("from_deg", 0.0), 0.0, 360.0, "deg")
+    speed = knots_to_fps(_checked("wind.speed_kt", table.get("speed_kt", 0.0)))
+    direction = _checked("wind.from_deg", table.get("from_deg", 0.0))
     return WindProfile.from_speed_and_direction((dz_elevation_ft,), (speed,), (direction,))
 
 
 def load_scenario(path):
-    """Read and check a scenario file; returns a :class:`Scenario`."""
+    """Read and check a scenario file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The TOML file.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    InputError
+        If the file cannot be read, is not TOML, or holds a bad scenario.
+    """
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text())
@@ -236,7 +321,25 @@ def load_scenario(path):
 
 
 def parse_scenario(data, path="<scenario>"):
-    """Check a scenario given as a dict (as read from TOML)."""
+    """Check a scenario given as a dict (as read from TOML).
+
+    Parameters
+    ----------
+    data : dict
+        Section -> table, as in the module's example (units in the keys' names).
+    path : str
+        Where it came from, kept as :attr:`Scenario.path`.
+
+    Returns
+    -------
+    Scenario
+        In ft, ft/s, deg and s.
+
+    Raises
+    ------
+    InputError
+        Naming the first key that is missing, unknown or out of range.
+    """
     unknown = sorted(set(data) - set(SECTIONS))
     if unknown:
         raise InputError(f"unknown section(s) {', '.join(unknown)}; accepted: {', '.join(SECTIONS)}")
@@ -256,19 +359,17 @@ def parse_scenario(data, path="<scenario>"):
         for key in keys:
             if key not in data[section]:
                 raise InputError(f"missing key {section}.{key}")
-    elevation = _in_range("drop_zone.elevation_ft", dz["elevation_ft"], -1000.0, 20000.0, "ft")
-    altitude = _in_range("aircraft.altitude_ft", aircraft["altitude_ft"], -1000.0, 60000.0, "ft")
-    if altitude <= elevation + 100.0:
+    elevation = _checked("drop_zone.elevation_ft", dz["elevation_ft"])
+    altitude = _checked("aircraft.altitude_ft", aircraft["altitude_ft"])
+    if altitude <= elevation + MIN_RELEASE_HEIGHT_FT:
         raise InputError(f"aircraft.altitude_ft = {altitude:g} ft is not above the drop zone "
-                         f"(drop_zone.elevation_ft = {elevation:g} ft); it must be at least 100 ft higher")
+                         f"(drop_zone.elevation_ft = {elevation:g} ft); it must be at least "
+                         f"{MIN_RELEASE_HEIGHT_FT:g} ft higher")
     given = [k for k in ("static_line_ft", "delay_s") if k in deployment]
     if len(given) != 1:
         raise InputError("deployment: give exactly one of static_line_ft and delay_s")
-    static_line = (_in_range("deployment.static_line_ft", deployment["static_line_ft"], 0.0, 500.0, "ft")
-                   if "static_line_ft" in deployment else None)
-    delay = _in_range("deployment.delay_s", deployment["delay_s"], 0.0, 600.0, "s") if "delay_s" in deployment else None
-    from ..coupling.scripts import list_models
-
+    static_line, delay = (_checked(f"deployment.{key}", deployment[key]) if key in deployment else None
+                          for key in ("static_line_ft", "delay_s"))
     model = load["model"]
     models = list_models()
     if model not in models:
@@ -278,20 +379,20 @@ def parse_scenario(data, path="<scenario>"):
     if turbulence not in TURBULENCE:
         raise InputError(f"wind.turbulence = {turbulence!r} is unknown; accepted: {', '.join(TURBULENCE)}")
     uncertainties = {key: Distribution.parse(key, table) for key, table in data.get("uncertainties", {}).items()}
-    for key, (low, high) in (("cd", (0.05, 3.0)), ("porosity", (0.0, 1 / 2.2))):
+    for key, limit in SAMPLED_LIMITS.items():
         if key in uncertainties:
-            lo, hi = uncertainties[key].bounds()
-            if lo < low or hi > high:
-                raise InputError(f"uncertainties.{key} reaches {lo:g} to {hi:g}, outside the accepted "
-                                 f"[{low:g}, {high:g}]; narrow it")
+            low, high = uncertainties[key].bounds()
+            if limit.violated([low, high]).any():
+                raise InputError(f"uncertainties.{key} reaches {low:g} to {high:g}, outside the accepted "
+                                 f"{limit.describe()}; narrow it")
     return Scenario(
         path=path,
-        dz_latitude_deg=_in_range("drop_zone.latitude_deg", dz["latitude_deg"], -89.0, 89.0, "deg"),
-        dz_longitude_deg=_in_range("drop_zone.longitude_deg", dz["longitude_deg"], -180.0, 180.0, "deg"),
+        dz_latitude_deg=_checked("drop_zone.latitude_deg", dz["latitude_deg"]),
+        dz_longitude_deg=_checked("drop_zone.longitude_deg", dz["longitude_deg"]),
         dz_elevation_ft=elevation,
         altitude_ft=altitude,
         true_airspeed_fps=_true_airspeed(aircraft, altitude),
-        heading_deg=_in_range("aircraft.heading_deg", aircraft["heading_deg"], 0.0, 360.0, "deg"),
+        heading_deg=_checked("aircraft.heading_deg", aircraft["heading_deg"]),
         model=model,
         static_line_ft=static_line,
         deploy_delay_s=delay,

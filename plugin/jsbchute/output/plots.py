@@ -1,14 +1,44 @@
-"""Plots of drops, apart from the physics (matplotlib, no display needed)."""
+"""Figures of results, drawn from the values given (matplotlib, no display needed)."""
 
 import numpy as np
 
 from ..paper import FIGURES
 
 
+def save_figure(figure, path, dpi=100):
+    """Write a figure to a file and close it.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure.
+    path : str or Path
+        The file (PNG).
+    dpi : int
+        Resolution [dots per inch].
+
+    Returns
+    -------
+    str or Path
+        ``path``.
+    """
+    figure.savefig(path, dpi=dpi)
+    _pyplot().close(figure)
+    return path
+
+
 def plot_drop(result):
     """Altitude, airspeed, the opening force and the ground track of one drop.
 
-    Returns a matplotlib Figure.
+    Parameters
+    ----------
+    result : jsbchute.coupling.drop.DropResult
+        The drop: its history (time [s], altitude [ft], airspeed [ft/s], force
+        [lb], north and east [ft]) and its summary.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     plt = _pyplot()
     h, s = result.history, result.summary
@@ -65,48 +95,43 @@ def _pyplot():
     return plt
 
 
-def plot_validation(drops, weight, quantity, theory_curves, paper_points):
-    """Measured drops and least-squares curves for one weight, as Figs 3-8: one panel per altitude.
+def plot_validation(weight_lb, quantity, panels):
+    """Measured drops, their power law, this project's curve and the paper's, as Figs 3-8.
 
     Parameters
     ----------
-    drops : jsbchute.validation.Drops
-        The measured drops (all weights; this weight's are drawn).
-    weight : float
-        Suspended weight [lb].
+    weight_lb : int
+        Suspended weight [lb], one of the test weights.
     quantity : {"force_lbs", "filling_time_s"}
-        What to draw.
-    theory_curves : dict
-        altitude -> (velocities, values) of this project's closed solver.
-    paper_points : dict
-        altitude -> (velocities, values) of the paper's calculated rows (may be empty).
-    """
-    from ..studies.validation import least_squares_curve
+        What is drawn: opening force [lb] or filling time [s].
+    panels : dict
+        Altitude [ft] -> :class:`jsbchute.studies.validation.FigurePanel` (pairs
+        of velocities [ft/s] and values: ``measured``, ``measured_curve``,
+        ``theory``, ``paper``, ``paper_curve``; None where there is none), one
+        panel each.
 
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     plt = _pyplot()
-    altitudes = sorted(theory_curves)
+    altitudes = sorted(panels)
     figure, axes = plt.subplots(1, len(altitudes), figsize=(4.2 * len(altitudes), 4), sharey=True,
                                 constrained_layout=True)
     label = "opening force [lb]" if quantity == "force_lbs" else "filling time [s]"
-    number = FIGURES[int(weight)][0 if quantity == "force_lbs" else 1]
-    figure.suptitle(f"Measured and calculated {label.split(' [')[0]}s, W_s = {weight:.0f} lb (as the paper's Fig. {number})")
+    number = FIGURES[int(weight_lb)][0 if quantity == "force_lbs" else 1]
+    figure.suptitle(f"Measured and calculated {label.split(' [')[0]}s, W_s = {weight_lb:.0f} lb "
+                    f"(as the paper's Fig. {number})")
     for axis, altitude in zip(np.atleast_1d(axes), altitudes):
-        mask = (drops.weight_lb == weight) & (drops.altitude_ft == altitude)
-        v, measured = drops.velocity_fps[mask], getattr(drops, quantity)[mask]
-        axis.plot(v, measured, "o", color="black", label="measured")
-        if len(v) > 1:
-            grid = np.linspace(v.min(), v.max(), 100)
-            axis.plot(grid, np.polyval(least_squares_curve(v, measured), grid), "--", color="black",
-                      label="measured, least squares")
-        theory_v, theory = theory_curves[altitude]
-        axis.plot(theory_v, theory, "-", color="tab:red", label="this project (closed, Table IV)")
-        if altitude in paper_points:
-            paper_v, paper_values = (np.asarray(x, float) for x in paper_points[altitude])
-            axis.plot(paper_v, paper_values, "s", mfc="none", color="tab:blue", label="paper, calculated")
-            if len(paper_v) > 1:
-                grid = np.linspace(paper_v.min(), paper_v.max(), 100)
-                axis.plot(grid, np.polyval(least_squares_curve(paper_v, paper_values), grid), ":",
-                          color="tab:blue", label="paper, calculated, least squares")
+        panel = panels[altitude]
+        axis.plot(*panel.measured, "o", color="black", label="measured")
+        if panel.measured_curve is not None:
+            axis.plot(*panel.measured_curve, "--", color="black", label="measured, power law k v^n (least squares)")
+        axis.plot(*panel.theory, "-", color="tab:red", label="this project (closed, Table IV)")
+        if panel.paper is not None:
+            axis.plot(*panel.paper, "s", mfc="none", color="tab:blue", label="paper, calculated")
+        if panel.paper_curve is not None:
+            axis.plot(*panel.paper_curve, ":", color="tab:blue", label="paper, calculated, least squares")
         axis.set(title=f"{altitude:.0f} ft", xlabel="snatch velocity [ft/s]")
         axis.grid(alpha=0.3)
     np.atleast_1d(axes)[0].set_ylabel(label)
@@ -115,11 +140,19 @@ def plot_validation(drops, weight, quantity, theory_curves, paper_points):
 
 
 def plot_altitude_study(points, measured_curves):
-    """Peak force and filling time against snatch velocity, one panel per weight (Figs 9-11).
+    """Peak force and filling time against snatch velocity, one column per weight (Figs 9-11).
 
-    ``points`` maps (weight, altitude) -> (velocities, forces, filling times);
-    ``measured_curves`` maps (weight, altitude) -> (velocities, forces) of the
-    measured least-squares curves.
+    Parameters
+    ----------
+    points : dict
+        (weight [lb], altitude [ft]) -> (velocities [ft/s], peak forces [lb], filling times [s]).
+    measured_curves : dict
+        (weight [lb], altitude [ft]) -> (velocities [ft/s], forces [lb]) of the
+        power laws through the measured drops.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     plt = _pyplot()
     weights = sorted({w for w, _ in points})
@@ -138,7 +171,7 @@ def plot_altitude_study(points, measured_curves):
             time_axis.plot(v, filling_time, "-", color=colour, label=f"{altitude:.0f} ft")
             if (weight, altitude) in measured_curves:
                 force_axis.plot(*measured_curves[(weight, altitude)], "--", color=colour,
-                                label=f"{altitude:.0f} ft, measured (least squares)")
+                                label=f"{altitude:.0f} ft, measured (power law)")
         force_axis.set(title=f"W_s = {weight:.0f} lb", ylabel="peak opening force [lb]")
         time_axis.set(xlabel="snatch velocity [ft/s]", ylabel="filling time t_f [s]")
         for axis in (force_axis, time_axis):
@@ -150,7 +183,18 @@ def plot_altitude_study(points, measured_curves):
 def plot_variations(velocities, series, title):
     """Force and filling time against velocity for named input variations.
 
-    ``series`` maps a label to (forces, filling times) on ``velocities``.
+    Parameters
+    ----------
+    velocities : numpy.ndarray
+        Snatch velocities [ft/s].
+    series : dict
+        Label -> (peak forces [lb], filling times [s]) on ``velocities``.
+    title : str
+        The figure's title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
     plt = _pyplot()
     figure, (force_axis, time_axis) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
@@ -167,7 +211,19 @@ def plot_variations(velocities, series, title):
 
 
 def plot_method_comparison(measured, predictions):
-    """Predicted against measured peak force for each opening method."""
+    """Predicted against measured peak force for each opening method, in log-log.
+
+    Parameters
+    ----------
+    measured : numpy.ndarray
+        Measured peak forces [lb].
+    predictions : dict
+        Method -> predicted peak forces at the same drops [lb].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     plt = _pyplot()
     figure, axis = plt.subplots(figsize=(6, 6), constrained_layout=True)
     for label, predicted in predictions.items():
@@ -181,34 +237,48 @@ def plot_method_comparison(measured, predictions):
     return figure
 
 
-def plot_dispersion(rows, result, title):
-    """Impact points with the 50 % and 95 % ellipses and the target, and histograms of force and t_f."""
-    from ..mission.carp import ellipse_points, impact_arrays
+def plot_dispersion(impacts, result, outlines, title):
+    """Impact points with the dispersion ellipses, the CEP and the target; histograms of force and t_f.
 
+    Parameters
+    ----------
+    impacts : jsbchute.mission.dispersion.Impacts
+        The finished samples: ``north_ft``, ``east_ft`` of the target [ft],
+        ``peak_force_lbs`` [lb], ``filling_time_s`` [s].
+    result : dict
+        Their dispersion (:func:`jsbchute.mission.dispersion.dispersion`): mean
+        point of impact and CEP about the target [ft], when there are ellipses.
+    outlines : dict
+        Label -> (north, east) [ft] around each ellipse, in the order drawn (solid, then dashed).
+    title : str
+        The figure's title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     plt = _pyplot()
-    north, east, force, filling_time = impact_arrays(rows)
+    north, east = impacts.north_ft, impacts.east_ft
     figure = plt.figure(figsize=(13, 5), constrained_layout=True)
     grid = figure.add_gridspec(1, 3, width_ratios=[1.3, 1, 1])
-    impacts, forces, times = (figure.add_subplot(grid[0, i]) for i in range(3))
+    points, forces, times = (figure.add_subplot(grid[0, i]) for i in range(3))
     figure.suptitle(title)
-    impacts.plot(east, north, ".", color="tab:blue", ms=4, label=f"impacts ({len(north)})")
-    impacts.plot([0], [0], "+", color="red", ms=14, mew=2, label="target")
+    points.plot(east, north, ".", color="tab:blue", ms=4, label=f"impacts ({len(north)})")
+    points.plot([0], [0], "+", color="red", ms=14, mew=2, label="target")
     if "ellipses" in result:
-        impacts.plot([result["mean_point_of_impact_east_ft"]], [result["mean_point_of_impact_north_ft"]], "x",
-                     color="black", label="mean point of impact")
-        for (label, ellipse), style in zip(result["ellipses"].items(), ("-", "--")):
-            n, e = ellipse_points(ellipse, result["mean_point_of_impact_north_ft"],
-                                  result["mean_point_of_impact_east_ft"])
-            impacts.plot(e, n, style, color="black", lw=1, label=f"{label} ellipse")
+        points.plot([result["mean_point_of_impact_east_ft"]], [result["mean_point_of_impact_north_ft"]], "x",
+                    color="black", label="mean point of impact")
+        for (label, (n, e)), style in zip(outlines.items(), ("-", "--")):
+            points.plot(e, n, style, color="black", lw=1, label=f"{label} ellipse")
         circle = np.linspace(0, 2 * np.pi, 100)
         cep = result["cep_about_target_ft"]
-        impacts.plot(cep * np.sin(circle), cep * np.cos(circle), ":", color="red", label=f"CEP {cep:.0f} ft")
-    impacts.set(xlabel="east of target [ft]", ylabel="north of target [ft]", title="Impact points")
-    impacts.set_aspect("equal", adjustable="datalim")
-    impacts.grid(alpha=0.3)
-    impacts.legend(fontsize=8)
-    forces.hist(force, bins=30, color="tab:red", alpha=0.8)
+        points.plot(cep * np.sin(circle), cep * np.cos(circle), ":", color="red", label=f"CEP {cep:.0f} ft")
+    points.set(xlabel="east of target [ft]", ylabel="north of target [ft]", title="Impact points")
+    points.set_aspect("equal", adjustable="datalim")
+    points.grid(alpha=0.3)
+    points.legend(fontsize=8)
+    forces.hist(impacts.peak_force_lbs, bins=30, color="tab:red", alpha=0.8)
     forces.set(xlabel="peak opening force [lb]", ylabel="samples", title="Peak force")
-    times.hist(filling_time, bins=30, color="tab:green", alpha=0.8)
+    times.hist(impacts.filling_time_s, bins=30, color="tab:green", alpha=0.8)
     times.set(xlabel="filling time t_f [s]", ylabel="samples", title="Filling time")
     return figure

@@ -1,4 +1,4 @@
-"""CSV and JSON output shared by the commands, and a drop's output files."""
+"""CSV and JSON files: the writers the commands share, and a drop's output files."""
 
 import csv
 import json
@@ -6,13 +6,22 @@ import math
 from pathlib import Path
 
 from ..errors import InputError
+from .plots import plot_drop, save_figure
 
 
 class RowWriter:
     """A CSV file written row by row and flushed, so that finished rows survive an interruption.
 
-    Floats are written with ``digits`` significant digits, None as an empty cell.
-    With ``append`` the rows go after those already in the file (no header).
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    columns : sequence of str
+        Its columns, in order.
+    digits : int
+        Significant digits of the floats written; None is written as an empty cell.
+    append : bool
+        Write after the rows already in the file (no header).
     """
 
     def __init__(self, path, columns, digits=6, append=False):
@@ -27,11 +36,13 @@ class RowWriter:
             self.writer.writeheader()
 
     def write(self, row):
+        """Write one row (a dict by column) and flush it to the file."""
         self.writer.writerow({key: "" if value is None else f"{value:.{self.digits}g}" if isinstance(value, float)
                               else value for key, value in row.items()})
         self.handle.flush()
 
     def close(self):
+        """Close the file."""
         self.handle.close()
 
     def __enter__(self):
@@ -41,8 +52,73 @@ class RowWriter:
         self.close()
 
 
+def write_rows(path, columns, rows, digits=6):
+    """Write a whole table as CSV.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    columns : sequence of str
+        Its columns, in order.
+    rows : iterable of dict
+        One dict per row, by column.
+    digits : int
+        Significant digits of the floats.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    with RowWriter(path, columns, digits) as writer:
+        for row in rows:
+            writer.write(row)
+    return writer.path
+
+
+def prepare_output(directory):
+    """Create an output folder if needed and check that it can be written.
+
+    Parameters
+    ----------
+    directory : str or Path
+        The folder.
+
+    Returns
+    -------
+    Path
+        ``directory``.
+
+    Raises
+    ------
+    InputError
+        If the folder cannot be created or written.
+    """
+    directory = Path(directory)
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        probe = directory / ".jsbchute-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as error:
+        raise InputError(f"output folder {directory} cannot be written: {error.strerror}") from None
+    return directory
+
+
 def json_ready(value):
-    """``value`` with every float that is not finite (NaN, inf) replaced by None, recursively."""
+    """``value`` with every float that is not finite (NaN, inf) replaced by None, recursively.
+
+    Parameters
+    ----------
+    value : object
+        Dicts, lists, tuples and scalars.
+
+    Returns
+    -------
+    object
+        The same structure (tuples become lists).
+    """
     if isinstance(value, dict):
         return {key: json_ready(item) for key, item in value.items()}
     if isinstance(value, (list, tuple)):
@@ -52,11 +128,47 @@ def json_ready(value):
     return value
 
 
-def write_outputs(result, directory, plot=True):
-    """Write ``history.csv``, ``summary.json`` and (unless ``plot`` is False) ``drop.png``.
+def write_json(path, value):
+    """Write ``value`` as an indented JSON file.
 
-    Returns the paths written. Raises :class:`InputError` if ``directory``
-    cannot be written.
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    value : object
+        Anything :func:`json.dumps` takes.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    path = Path(path)
+    path.write_text(json.dumps(value, indent=2) + "\n")
+    return path
+
+
+def write_outputs(result, directory, plot=True):
+    """Write a drop's ``history.csv``, ``summary.json`` and (unless ``plot`` is False) ``drop.png``.
+
+    Parameters
+    ----------
+    result : jsbchute.coupling.drop.DropResult
+        The drop (or what was simulated of it).
+    directory : str or Path
+        The folder, created if needed.
+    plot : bool
+        Whether to draw ``drop.png`` (when the history has rows).
+
+    Returns
+    -------
+    dict of str to Path
+        ``history``, ``summary`` and ``plot`` (if drawn), in that order.
+
+    Raises
+    ------
+    InputError
+        If ``directory`` cannot be written.
     """
     directory = Path(directory)
     try:
@@ -68,17 +180,25 @@ def write_outputs(result, directory, plot=True):
             writer.writerow(columns)
             for row in zip(*(result.history[c] for c in columns)):
                 writer.writerow([f"{v:.9g}" if isinstance(v, float) else v for v in row])
-        paths["summary"].write_text(json.dumps(json_ready(result.summary.to_dict()), indent=2) + "\n")
+        write_json(paths["summary"], json_ready(result.summary.to_dict()))
         if plot and len(result.history["time_s"]):
-            from .plots import plot_drop
-
-            paths["plot"] = directory / "drop.png"
-            plot_drop(result).savefig(paths["plot"], dpi=110)
+            paths["plot"] = save_figure(plot_drop(result), directory / "drop.png", dpi=110)
     except OSError as error:
         raise InputError(f"cannot write the outputs to {directory}: {error.strerror}") from None
     return paths
 
 
 def summary_json(result):
-    """The summary as one JSON object (no NaN)."""
+    """A drop's summary as one JSON object (no NaN).
+
+    Parameters
+    ----------
+    result : jsbchute.coupling.drop.DropResult
+        The drop.
+
+    Returns
+    -------
+    str
+        Indented JSON.
+    """
     return json.dumps(json_ready(result.summary.to_dict()), indent=2)

@@ -1,8 +1,12 @@
-"""Text and JSON renderings of results; no physics here."""
+"""What the commands print: text (and an opening's JSON record) from result values; no physics here.
+
+The study summaries are the parts of their Markdown reports that the command
+line prints, so :mod:`jsbchute.output.reports` builds its reports from them.
+"""
 
 import numpy as np
 
-from ..paper import TABLE_OF_WEIGHT
+from ..paper import SECTION_9_CLAIMS, TABLE_OF_WEIGHT, TEST_WEIGHTS_LB
 from .tables import json_ready
 
 #: Output keys of one opening, in order, with their labels and units.
@@ -19,7 +23,21 @@ OPENING_FIELDS = (
 
 
 def opening_record(solution, inputs):
-    """One scalar opening as a JSON-ready dict (no NaN: missing values are None)."""
+    """One scalar opening as a JSON-ready dict (no NaN: missing values are None).
+
+    Parameters
+    ----------
+    solution : jsbchute.opening.OpeningSolution
+        A scalar opening.
+    inputs : dict
+        The inputs to repeat under ``"inputs"`` (weight [lb], velocity [ft/s], ...).
+
+    Returns
+    -------
+    dict
+        The keys of :data:`OPENING_FIELDS` (s, lb, ft, s/ft), ``fills``, ``status``,
+        ``solver``, the eqn 1 terms at the peak [lb] when it fills, and ``inputs``.
+    """
     record = json_ready({key: float(getattr(solution, key)) for key, *_ in OPENING_FIELDS})
     record["fills"] = bool(solution.fills)
     record["status"] = "ok" if solution.fills else "does not fill"
@@ -36,7 +54,18 @@ def opening_record(solution, inputs):
 
 
 def opening_summary(record):
-    """Readable multi-line summary of :func:`opening_record`'s dict."""
+    """The printed summary of one opening.
+
+    Parameters
+    ----------
+    record : dict
+        From :func:`opening_record`.
+
+    Returns
+    -------
+    str
+        Several lines.
+    """
     inputs = record["inputs"]
     lines = [
         f"Parachute opening, {record['solver']} solver (Heinrich 1972)",
@@ -62,7 +91,18 @@ def opening_summary(record):
 
 
 def tables_report(comparison):
-    """The paper's calculated Tables I and II beside this project's values."""
+    """The paper's calculated Tables I and II beside this project's values.
+
+    Parameters
+    ----------
+    comparison : jsbchute.studies.validation.TableComparison
+        The rows and this project's filling times [s] and forces [lb] for them.
+
+    Returns
+    -------
+    str
+        A title, a header, one line per row and the largest differences [%].
+    """
     header = (f"{'table':<6}{'W lb':>6}{'h ft':>8}{'v fps':>8}{'t_f paper':>11}{'t_f here':>10}{'diff %':>8}"
               f"{'F paper':>10}{'F here':>10}{'diff %':>8}")
     lines = [("Tables I and II, calculated rows: paper vs this project "
@@ -87,7 +127,18 @@ def _value(value, fmt, unit=""):
 
 
 def drop_summary(summary):
-    """Readable multi-line summary of a drop."""
+    """The printed summary of a drop.
+
+    Parameters
+    ----------
+    summary : jsbchute.coupling.drop.DropSummary
+        The drop's summary.
+
+    Returns
+    -------
+    str
+        Several lines; ``-`` for what did not happen.
+    """
     s = summary
     canopy = s.canopy
     lines = [
@@ -108,3 +159,197 @@ def drop_summary(summary):
         f"north and {_value(s.landing_east_ft, '.0f', 'ft')} east of release (drift {_value(s.drift_ft, '.0f', 'ft')})"),
     ]
     return "\n".join(lines)
+
+
+def carp_summary(carp):
+    """The printed summary of a computed air release point.
+
+    Parameters
+    ----------
+    carp : dict
+        From :func:`jsbchute.mission.carp.find_carp`.
+
+    Returns
+    -------
+    str
+        Four lines: the point [deg], its offsets [ft] and the search, the time of
+        fall [s], throw and drift [ft], the snatch conditions and the opening.
+    """
+    return (f"computed air release point: {carp['release_latitude_deg']:.6f}, {carp['release_longitude_deg']:.6f}"
+            f"\n  {carp['release_offset_along_track_ft']:+.0f} ft along and {carp['release_offset_cross_track_ft']:+.0f}"
+            f" ft across the track from the drop zone; miss {carp['miss_distance_ft']:.1f} ft after "
+            f"{carp['iterations']} drops ({carp['status']})"
+            f"\n  time of fall {carp['time_of_fall_s']:.1f} s, forward throw {carp['forward_throw_ft']:.0f} ft, "
+            f"drift {carp['drift_ft']:.0f} ft"
+            f"\n  snatch at {carp['snatch_altitude_ft']:.0f} ft, {carp['snatch_velocity_fps']:.0f} ft/s; "
+            f"filling time {carp['filling_time_s']:.2f} s; peak force {carp['peak_force_lbs']:.0f} lb "
+            f"({carp['peak_load_factor_g']:.1f} g)")
+
+
+def montecarlo_summary(carp, result):
+    """The printed summary of a Monte Carlo run.
+
+    Parameters
+    ----------
+    carp : dict
+        The release point flown from (:func:`jsbchute.mission.carp.find_carp`).
+    result : dict
+        The dispersion (:func:`jsbchute.mission.dispersion.dispersion`).
+
+    Returns
+    -------
+    str
+        The release point and the sample counts; with enough samples the mean
+        point of impact, the CEPs, the ellipses [ft, deg] and the peak-force
+        percentiles [lb].
+    """
+    lines = [(f"computed air release point: {carp['release_latitude_deg']:.6f}, {carp['release_longitude_deg']:.6f} "
+             f"({carp['release_offset_along_track_ft']:+.0f} ft along, {carp['release_offset_cross_track_ft']:+.0f} ft "
+             "across the track from the drop zone)"),
+             f"samples: {result['samples']}, ok {result['ok']}, failed {result['failed']}"]
+    if "cep_about_target_ft" in result:
+        lines += [
+            (f"mean point of impact: {result['mean_point_of_impact_north_ft']:+.0f} ft north, "
+            f"{result['mean_point_of_impact_east_ft']:+.0f} ft east of the target"),
+            (f"CEP about the target {result['cep_about_target_ft']:.0f} ft, about the mean point "
+            f"{result['cep_about_mean_point_ft']:.0f} ft"),
+        ]
+        for label, e in result["ellipses"].items():
+            lines.append(f"{label} ellipse: {e['semi_major_ft']:.0f} x {e['semi_minor_ft']:.0f} ft (semi-axes), "
+                         f"major axis toward {e['major_axis_bearing_deg']:.0f} deg")
+        p = result["peak_force_percentiles_lbs"]
+        lines.append(f"peak force: median {p['p50']:.0f} lb, 95th percentile {p['p95']:.0f} lb, "
+                     f"99th {p['p99']:.0f} lb")
+    return "\n".join(lines)
+
+
+def markdown_row(row, columns, formats=None):
+    """One row of a Markdown table.
+
+    Parameters
+    ----------
+    row : dict
+        Values by column; None is shown as ``-``.
+    columns : sequence of str
+        The columns shown, in order.
+    formats : dict, optional
+        Column -> format spec of its floats (e.g. ``"+.3f"``).
+
+    Returns
+    -------
+    str
+    """
+    formats = formats or {}
+    cells = []
+    for column in columns:
+        value = row.get(column)
+        cells.append("-" if value is None else format(value, formats.get(column, "")) if isinstance(
+            value, float) else str(value))
+    return "| " + " | ".join(cells) + " |"
+
+
+def markdown_table(rows, columns, formats=None):
+    """A Markdown table: header, separator and one line per row (see :func:`markdown_row`).
+
+    Parameters
+    ----------
+    rows : iterable of dict
+        Values by column.
+    columns : sequence of str
+        The columns shown, in order, also the header.
+    formats : dict, optional
+        Column -> format spec of its floats.
+
+    Returns
+    -------
+    str
+    """
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    lines += [markdown_row(row, columns, formats) for row in rows]
+    return "\n".join(lines)
+
+
+def validation_summary(findings):
+    """The top of the validation report, which ``jsbchute validate`` prints: where the theory fails.
+
+    Parameters
+    ----------
+    findings : jsbchute.studies.validation.Findings
+        The numbers it states (ratios, rms log ratios, median errors [%]).
+
+    Returns
+    -------
+    str
+        Markdown: the title, how the drops are scored, and three findings.
+    """
+    light, medium, heavy = (findings.filling_time_ratio[w] for w in TEST_WEIGHTS_LB)
+    lines = [
+        "# Validation against the 76 field drops (Heinrich 1972, Tables I-III)",
+        "",
+        "Predicted over measured, per drop: `mean_log_ratio` is the bias (e^mean is the typical ratio),",
+        "`rms_log_ratio` the total scatter, `median_abs_error_percent` the median of |predicted/measured - 1|.",
+        "The 28 ft canopy with C_D = 0.75 and D_pmax = 0.70 D_o, as the paper's tables were computed.",
+        "",
+        "## Where the theory fails",
+        "",
+        f"* **Filling time of the loaded canopies.** The theory's t_f is {100 * (1 - medium):.0f} % "
+        f"shorter than measured for 440 lb and {100 * (1 - heavy):.0f} % for 820 lb (geometric mean), "
+        f"against {100 * (1 - light):.0f} % for 200 lb. The paper (section 8) gives two reasons: the "
+        "field tests define filling time as snatch to the steady projected area, not as the instant the "
+        "inflow has filled the hemisphere, and short squidding of the heavily loaded canopy, which the "
+        "theory has no provision for."
+        + (" Its failure grows with the canopy loading, as the paper says." if light > medium > heavy else ""),
+        (f"* **Scatter of the forces.** Even where the bias is small the field forces scatter by "
+        f"{findings.force_rms_log_ratio:.2f} in log ratio "
+        f"(median error {findings.force_median_error_percent:.0f} %), about what the paper's own calculated "
+        f"values show against the same drops (median {findings.paper_force_median_error_percent:.0f} % over the "
+        "200 and 440 lb drops that its curves cover). Part of it is the tests' irregularities (the paper "
+        "circles extremely low forces of the heavier canopies)."),
+        (f"* **820 lb forces** are under-predicted (typical ratio {findings.heavy_force_ratio:.2f}); Table V's "
+        f"averaged porosity gives {findings.heavy_force_ratio_table_v:.2f}, "
+        "better, as section 9 says, but not enough to remove the bias."),
+    ]
+    return "\n".join(lines)
+
+
+def sensitivity_summary(changes):
+    """Section 9's claims beside this project's changes, which ``jsbchute sensitivity`` prints.
+
+    Parameters
+    ----------
+    changes : list of dict
+        From :func:`jsbchute.studies.sweeps.sensitivity_changes` (changes [%]).
+
+    Returns
+    -------
+    str
+        One Markdown bullet per claim, with the range of this project's force changes [%].
+    """
+    lines = []
+    for case, (words, _) in SECTION_9_CLAIMS.items():
+        forces = [r["force_change_percent"] for r in changes if r["case"] == case]
+        lines.append(f"* **{case}**: the paper, {words}; this project, {min(forces):+.1f} % to "
+                     f"{max(forces):+.1f} % over the weights and altitudes.")
+    return "\n".join(lines)
+
+
+#: The table of the opening methods' statistics: columns and float formats.
+COMPARE_COLUMNS = ("group", "method", "n", "mean_log_ratio", "rms_log_ratio", "median_abs_error_percent")
+COMPARE_FORMATS = {"mean_log_ratio": "+.3f", "rms_log_ratio": ".3f", "median_abs_error_percent": ".1f"}
+
+
+def compare_summary(statistics):
+    """The methods' scores over all drops, which ``jsbchute compare`` prints.
+
+    Parameters
+    ----------
+    statistics : list of dict
+        From :func:`jsbchute.studies.sweeps.method_statistics`.
+
+    Returns
+    -------
+    str
+        The ``all`` rows of the report's Markdown table.
+    """
+    return "\n".join(markdown_row(row, COMPARE_COLUMNS, COMPARE_FORMATS) for row in statistics
+                     if row["group"] == "all")

@@ -8,61 +8,102 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import DropError, InputError
+from ..coupling.drop import Drop, Status
+from ..errors import DropError, InputError, Limit
+from ..opening import solve_opening
 from ..opening.baselines import instant_opening, ramped_opening
-from ..opening.closed import solve_opening
 from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB
 from ..physics.atmosphere import density_ratio
 from ..physics.canopy import Canopy
 from ..physics.porosity import TableIVPorosity, porosity_table
-from .validation import VARIANTS, Drops, error_statistics, least_squares_curve, solve_at_drops
+from .validation import VARIANTS, WEIGHT_GROUPS, Drops, error_statistics, measured_curve, solve_at_drops
 
 DEFAULT_ALTITUDES_FT = (0.0, 6000.0, 13000.0, 21000.0, 30000.0)
 #: Lowest release of a trajectory study: the load must open before the ground (sea level).
 MIN_TRAJECTORY_RELEASE_FT = 300.0
-
-
-def prepare_output(directory):
-    """Create ``directory`` if needed and check that it can be written."""
-    directory = Path(directory)
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-        probe = directory / ".jsbchute-write-test"
-        probe.write_text("")
-        probe.unlink()
-    except OSError as error:
-        raise InputError(f"output folder {directory} cannot be written: {error.strerror}") from None
-    return directory
+#: The first velocity and the step of a velocity sweep.
+SWEEP_LIMIT = Limit(0.0, np.inf, "ft/s", low_inclusive=False)
+#: The ramp time of the ramped drag area compared with the theory.
+RAMP_TIME_LIMIT = Limit(0.0, np.inf, "s", low_inclusive=False)
+#: Points of the measured curves of the altitude-study plot.
+MEASURED_CURVE_POINTS = 60
 
 
 def velocity_range(start, stop, step):
-    """Snatch velocities from ``start`` to ``stop`` inclusive; an empty range is an error."""
-    if not (start > 0 and step > 0 and stop >= start):
-        raise InputError(f"velocity range {start:g}:{stop:g}:{step:g} is empty; give START:STOP:STEP with "
-                         "0 < START <= STOP and STEP > 0 (ft/s)")
+    """The snatch velocities of a sweep, from ``start`` to ``stop`` inclusive.
+
+    Parameters
+    ----------
+    start, stop, step : float
+        First and last velocity and the step [ft/s]; 0 < start <= stop and step > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The velocities [ft/s].
+
+    Raises
+    ------
+    InputError
+        If the range is empty, naming the part that makes it so.
+    """
+    try:
+        SWEEP_LIMIT.check("START", start)
+        Limit(start, np.inf, "ft/s").check("STOP", stop)
+        SWEEP_LIMIT.check("STEP", step)
+    except InputError as error:
+        raise InputError(f"velocity range {start:g}:{stop:g}:{step:g} is empty: {error}") from None
     return np.arange(start, stop + 0.5 * step, step)
 
 
 def check_weights(weights):
-    """The weights, each one of the test vehicles'."""
-    unknown = [w for w in weights if w not in TEST_WEIGHTS_LB]
+    """Check the weights of a study: each one of the test vehicles'.
+
+    Parameters
+    ----------
+    weights : sequence of float
+        Suspended weights [lb], at least one.
+
+    Returns
+    -------
+    list of int
+        The weights [lb].
+
+    Raises
+    ------
+    InputError
+        Naming every weight that is not a test weight.
+    """
+    unknown = [w for w in weights if WEIGHT_GROUPS.violated(w)]
     if unknown or not weights:
         raise InputError(f"weight group(s) {', '.join(f'{w:g}' for w in unknown) or 'none'} unknown; "
-                         f"accepted: {', '.join(str(w) for w in TEST_WEIGHTS_LB)} lb")
-    return list(weights)
+                         f"accepted: {WEIGHT_GROUPS.describe()}")
+    return [int(w) for w in weights]
 
 
 def measured_force_curves(weights):
-    """The measured least-squares curves (cubic in v_s) of force at the test altitudes."""
+    """The power laws through the measured forces of each weight at each test altitude.
+
+    Parameters
+    ----------
+    weights : sequence of int
+        Test weights [lb].
+
+    Returns
+    -------
+    dict
+        (weight [lb], altitude [ft]) -> (velocities [ft/s], forces [lb]) of the
+        power law (:func:`~jsbchute.studies.validation.measured_curve`), where
+        there are two drops or more.
+    """
     drops = Drops.measured()
     curves = {}
     for weight in weights:
         for altitude in TEST_ALTITUDES_FT:
             mask = (drops.weight_lb == weight) & (drops.altitude_ft == altitude)
-            v = drops.velocity_fps[mask]
-            if v.size > 1:
-                grid = np.linspace(v.min(), v.max(), 60)
-                curves[(weight, altitude)] = (grid, np.polyval(least_squares_curve(v, drops.force_lbs[mask]), grid))
+            if mask.sum() > 1:
+                curves[(weight, altitude)] = measured_curve(drops.velocity_fps[mask], drops.force_lbs[mask],
+                                                            MEASURED_CURVE_POINTS)
     return curves
 
 
@@ -73,7 +114,24 @@ ALTITUDE_COLUMNS = ("weight_lb", "altitude_ft", "sigma", "velocity_fps", "porosi
 def altitude_study(writer, weights, altitudes, velocities, progress=None):
     """Closed-form peak force and filling time over velocity, per weight and altitude.
 
-    Returns {(weight, altitude): (velocities, forces, filling times)}.
+    Parameters
+    ----------
+    writer : jsbchute.output.tables.RowWriter
+        Takes each row of :data:`ALTITUDE_COLUMNS` as it is solved.
+    weights : sequence of int
+        Test weights [lb] (Table IV porosity).
+    altitudes : sequence of float
+        Snatch altitudes [ft].
+    velocities : numpy.ndarray
+        Snatch velocities [ft/s].
+    progress : tqdm.tqdm, optional
+        Advanced by the openings solved.
+
+    Returns
+    -------
+    dict
+        (weight [lb], altitude [ft]) -> (velocities [ft/s], peak forces [lb],
+        filling times [s]; NaN where the canopy does not fill).
     """
     canopy = Canopy(**TEST_CANOPY)
     points = {}
@@ -102,9 +160,26 @@ def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=N
     Each drop is released level at the altitude (at least 300 ft above the sea-level
     ground) and the velocity, deploys at release and opens with the closed form's
     t_f and Table IV porosity; the points are plotted at the drop's own snatch velocity.
-    """
-    from ..coupling.drop import Drop, Status
 
+    Parameters
+    ----------
+    writer : jsbchute.output.tables.RowWriter
+        Takes each row of :data:`TRAJECTORY_COLUMNS` as its drop ends.
+    weights : sequence of int
+        Test weights [lb].
+    altitudes : sequence of float
+        Altitudes [ft].
+    velocities : numpy.ndarray
+        Release airspeeds [ft/s].
+    progress : tqdm.tqdm, optional
+        Advanced by the drops flown.
+
+    Returns
+    -------
+    dict
+        (weight [lb], altitude [ft]) -> (snatch velocities [ft/s], peak forces
+        [lb], filling times [s]) of the drops that filled.
+    """
     points = {}
     porosity_at = {w: TableIVPorosity(w) for w in weights}
     with tempfile.TemporaryDirectory(prefix="jsbchute-study-") as scratch:
@@ -155,16 +230,42 @@ SENSITIVITY_CASES = {
 }
 
 
+def _case_weights(table):
+    """The weights a porosity table is studied at: Table V is the 820 lb canopy's."""
+    return (820,) if table == "table-v" else TEST_WEIGHTS_LB
+
+
+def sensitivity_sweeps():
+    """How many velocity sweeps :func:`sensitivity_study` solves (for a progress bar).
+
+    Returns
+    -------
+    int
+    """
+    return sum(len(_case_weights(table)) * len(TEST_ALTITUDES_FT) for _, _, table in SENSITIVITY_CASES.values())
+
+
 def sensitivity_study(writer, velocities, progress=None):
     """Section 9 reproduced for each weight at each test altitude.
 
-    Returns {(case, weight, altitude): (forces, filling times)} on ``velocities``.
+    Parameters
+    ----------
+    writer : jsbchute.output.tables.RowWriter
+        Takes each row of :data:`SENSITIVITY_COLUMNS` as it is solved.
+    velocities : numpy.ndarray
+        Snatch velocities [ft/s].
+    progress : tqdm.tqdm, optional
+        Advanced by the sweeps solved.
+
+    Returns
+    -------
+    dict
+        (case, weight [lb], altitude [ft]) -> (peak forces [lb], filling times [s]) on ``velocities``.
     """
     results = {}
     for case, (ratio, cd, table) in SENSITIVITY_CASES.items():
         canopy = Canopy(TEST_CANOPY["diameter_ft"], cd, ratio)
-        weights = (820,) if table == "table-v" else TEST_WEIGHTS_LB
-        for weight in weights:
+        for weight in _case_weights(table):
             porosity = porosity_table(table, weight)
             for altitude in TEST_ALTITUDES_FT:
                 s = solve_opening(weight, velocities, canopy, porosity, altitude_ft=altitude)
@@ -180,7 +281,26 @@ def sensitivity_study(writer, velocities, progress=None):
 
 
 def sensitivity_changes(results, velocities, at_velocity_fps=400.0):
-    """Percent change of force and filling time against the base case at one velocity."""
+    """The change of force and filling time of each variation against its reference, at one velocity.
+
+    C_D 0.80 is set against C_D 0.70 (section 9's comparison), every other case
+    against the base case.
+
+    Parameters
+    ----------
+    results : dict
+        From :func:`sensitivity_study`.
+    velocities : numpy.ndarray
+        Its snatch velocities [ft/s].
+    at_velocity_fps : float
+        The velocity compared, or the nearest swept [ft/s].
+
+    Returns
+    -------
+    list of dict
+        Rows: case, against, weight [lb], altitude [ft], velocity [ft/s] and the
+        force and filling-time changes [%].
+    """
     index = int(np.argmin(np.abs(np.asarray(velocities) - at_velocity_fps)))
     base = next(iter(SENSITIVITY_CASES))
     reference = "C_D 0.70"
@@ -204,10 +324,20 @@ COMPARE_COLUMNS = ("weight_lb", "altitude_ft", "velocity_fps", "measured_force_l
 def compare_methods(writer, ramp_time_s):
     """Peak force and its time from each opening method at every measured drop.
 
-    Returns (drops, {method: peak forces}) for the error statistics.
+    Parameters
+    ----------
+    writer : jsbchute.output.tables.RowWriter
+        Takes each row of :data:`COMPARE_COLUMNS`.
+    ramp_time_s : float
+        Ramp time of the ramped drag area [s].
+
+    Returns
+    -------
+    tuple
+        The drops (:class:`~jsbchute.studies.validation.Drops`) and method ->
+        peak force at each drop [lb].
     """
-    if not ramp_time_s > 0:
-        raise InputError(f"ramp_time_s = {ramp_time_s:g} s is outside the accepted range (0, inf) s")
+    RAMP_TIME_LIMIT.check_number("ramp_time_s", ramp_time_s)
     drops = Drops.measured()
     drag_area = float(Canopy(**TEST_CANOPY).drag_area_ft2)
     theory = solve_at_drops(VARIANTS[0], drops)
@@ -236,7 +366,21 @@ def compare_methods(writer, ramp_time_s):
 
 
 def method_statistics(drops, forces):
-    """Error statistics of each method's peak force, per weight and overall."""
+    """Error statistics of each method's peak force, per weight and overall.
+
+    Parameters
+    ----------
+    drops : jsbchute.studies.validation.Drops
+        The measured drops.
+    forces : dict
+        Method -> peak force at each drop [lb].
+
+    Returns
+    -------
+    list of dict
+        Rows: group ("W lb" or "all"), method and
+        :func:`~jsbchute.studies.validation.error_statistics`.
+    """
     rows = []
     for label, mask in [(f"{w} lb", drops.weight_lb == w) for w in TEST_WEIGHTS_LB] + [("all", slice(None))]:
         for method, force in forces.items():

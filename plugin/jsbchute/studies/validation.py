@@ -23,14 +23,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InputError
-from ..opening.closed import solve_opening
+from ..errors import Limit
+from ..opening import solve_opening
 from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB, load_rows
 from ..physics.canopy import Canopy
-from ..physics.porosity import porosity_table
+from ..physics.porosity import TableIVPorosity, porosity_table
 
 #: How far outside the paper's calculated velocities its curve is still read [ft/s].
 PAPER_CURVE_MARGIN_FPS = 25.0
+#: The weight and altitude groups of the field drops.
+WEIGHT_GROUPS = Limit.one_of(TEST_WEIGHTS_LB, "lb")
+ALTITUDE_GROUPS = Limit.one_of(TEST_ALTITUDES_FT, "ft")
 
 
 @dataclass(frozen=True)
@@ -65,13 +68,23 @@ class Drops:
 
     @classmethod
     def measured(cls, weight_lb=None, altitude_ft=None):
-        """The measured rows, optionally of one weight and/or altitude group."""
-        if weight_lb is not None and weight_lb not in TEST_WEIGHTS_LB:
-            raise InputError(f"weight group {weight_lb:g} lb does not exist; accepted: "
-                             f"{', '.join(str(w) for w in TEST_WEIGHTS_LB)}")
-        if altitude_ft is not None and altitude_ft not in TEST_ALTITUDES_FT:
-            raise InputError(f"altitude group {altitude_ft:g} ft does not exist; accepted: "
-                             f"{', '.join(f'{h:.0f}' for h in TEST_ALTITUDES_FT)}")
+        """The measured rows, optionally of one weight and/or altitude group.
+
+        Parameters
+        ----------
+        weight_lb : float, optional
+            One of the test weights [lb].
+        altitude_ft : float, optional
+            One of the test altitudes [ft].
+
+        Returns
+        -------
+        Drops
+        """
+        if weight_lb is not None:
+            WEIGHT_GROUPS.check("weight group", weight_lb)
+        if altitude_ft is not None:
+            ALTITUDE_GROUPS.check("altitude group", altitude_ft)
         rows = [r for r in load_rows("measured")
                 if (weight_lb is None or r.weight_lb == weight_lb)
                 and (altitude_ft is None or r.altitude_ft == altitude_ft)]
@@ -82,14 +95,25 @@ class Drops:
         return self.weight_lb.size
 
     def groups(self):
-        """(weight, altitude) pairs present, in order."""
+        """The (weight [lb], altitude [ft]) pairs present, in order."""
         return sorted({(float(w), float(h)) for w, h in zip(self.weight_lb, self.altitude_ft)})
 
 
 def solve_at_drops(variant, drops):
-    """Peak force [lb], filling time [s] and time of the peak [s] of ``variant`` at each drop.
+    """The openings of a variant at each drop.
 
-    NaN where the variant does not apply (a weight it has no porosity for).
+    Parameters
+    ----------
+    variant : Variant
+        Solver and porosity.
+    drops : Drops
+        Where to solve.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``peak_force_lbs`` [lb], ``filling_time_s`` [s] and ``peak_time_s`` [s]; NaN
+        where the variant does not apply (a weight it has no porosity for).
     """
     out = {key: np.full(len(drops), np.nan) for key in ("peak_force_lbs", "filling_time_s", "peak_time_s")}
     canopy = Canopy(**TEST_CANOPY)
@@ -105,18 +129,111 @@ def solve_at_drops(variant, drops):
 
 
 def predict(variant, drops):
-    """Peak force [lb] and filling time [s] of ``variant`` at each drop (NaN where it does not apply)."""
+    """Peak force and filling time of a variant at each drop.
+
+    Parameters
+    ----------
+    variant : Variant
+        Solver and porosity.
+    drops : Drops
+        Where to solve.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Peak force [lb] and filling time [s] (NaN where the variant does not apply).
+    """
     out = solve_at_drops(variant, drops)
     return out["peak_force_lbs"], out["filling_time_s"]
 
 
 def least_squares_curve(velocity, values, degree=3):
-    """Coefficients of the least-squares polynomial in v_s, up to the cubic (as Figs 3-8)."""
+    """The least-squares polynomial in v_s through the paper's calculated points, up to the cubic.
+
+    Parameters
+    ----------
+    velocity : array_like
+        Snatch velocities [ft/s].
+    values : array_like
+        Forces [lb] or filling times [s] there.
+    degree : int
+        Highest degree (lowered to the number of points less one).
+
+    Returns
+    -------
+    numpy.ndarray
+        Coefficients for :func:`numpy.polyval`, highest power first.
+    """
     return np.polyfit(velocity, values, min(degree, len(velocity) - 1))
 
 
+def power_law_fit(velocity, values):
+    """The power law ``values = k v^n`` through measured points, by least squares in log-log.
+
+    Sparse, scattered field drops make a polynomial swing between them; a power
+    law is monotonic and, in log-log, a straight line.
+
+    Parameters
+    ----------
+    velocity : array_like
+        Snatch velocities [ft/s], at least two distinct.
+    values : array_like
+        Positive forces [lb] or filling times [s] there.
+
+    Returns
+    -------
+    tuple of float
+        k [lb or s, at v = 1 ft/s] and the exponent n.
+
+    Examples
+    --------
+    >>> k, n = power_law_fit([100.0, 200.0, 400.0], [30.0, 120.0, 480.0])
+    >>> round(k, 6), round(n, 6)
+    (0.003, 2.0)
+    """
+    n, log_k = np.polyfit(np.log(velocity), np.log(values), 1)
+    return float(np.exp(log_k)), float(n)
+
+
+def measured_curve(velocity, values, points):
+    """The power law through measured points, drawn across their velocities.
+
+    Parameters
+    ----------
+    velocity : array_like
+        Snatch velocities [ft/s].
+    values : array_like
+        Forces [lb] or filling times [s] there.
+    points : int
+        Points of the curve.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Velocities [ft/s] from the lowest to the highest measured, and the
+        power law's values there (see :func:`power_law_fit`).
+    """
+    k, n = power_law_fit(velocity, values)
+    grid = np.linspace(np.min(velocity), np.max(velocity), points)
+    return grid, k * grid**n
+
+
 def paper_curve_at(drops):
-    """The paper's calculated values read at the drops' velocities (NaN where it gives none)."""
+    """The paper's calculated values read at the drops' velocities, as the scores read them.
+
+    Parameters
+    ----------
+    drops : Drops
+        Where to read the curves.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Force [lb] and filling time [s] from the least-squares curve through
+        the paper's calculated rows of the drop's group (:func:`least_squares_curve`);
+        NaN where the paper gives none or the drop is more than
+        :data:`PAPER_CURVE_MARGIN_FPS` outside them.
+    """
     calculated = load_rows("calculated")
     force = np.full(len(drops), np.nan)
     filling_time = np.full(len(drops), np.nan)
@@ -139,6 +256,18 @@ def field_definition_filling_time(drops, filling_time):
 
     k_W is the geometric mean of measured / predicted filling time over the
     training drops, so the held-out altitude's drops never inform their own factor.
+
+    Parameters
+    ----------
+    drops : Drops
+        The measured drops.
+    filling_time : numpy.ndarray
+        The predicted t_f at each drop [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The corrected filling time at each drop [s] (NaN where no factor could be fitted).
     """
     corrected = np.full(len(drops), np.nan)
     log_ratio = np.log(drops.filling_time_s / filling_time)
@@ -151,7 +280,20 @@ def field_definition_filling_time(drops, filling_time):
 
 
 def error_statistics(predicted, measured):
-    """n, mean and rms of ln(predicted/measured), and the median absolute error in percent."""
+    """How far predictions are from measurements, where both are finite.
+
+    Parameters
+    ----------
+    predicted, measured : numpy.ndarray
+        The same quantity [any one unit].
+
+    Returns
+    -------
+    dict
+        ``n``; ``mean_log_ratio`` and ``rms_log_ratio``, the mean and root mean
+        square of ln(predicted/measured); ``median_abs_error_percent`` [%]. None
+        but ``n`` when no pair is finite.
+    """
     valid = np.isfinite(predicted) & np.isfinite(measured)
     if not valid.any():
         return {"n": 0, "mean_log_ratio": None, "rms_log_ratio": None, "median_abs_error_percent": None}
@@ -165,6 +307,11 @@ def error_statistics(predicted, measured):
     }
 
 
+#: The columns of :meth:`Validation.statistics`' rows.
+STATISTICS_COLUMNS = ("group", "variant", "quantity", "n", "mean_log_ratio", "rms_log_ratio",
+                      "median_abs_error_percent")
+
+
 @dataclass
 class Validation:
     """Predictions of every variant at every drop, and their error statistics."""
@@ -172,8 +319,42 @@ class Validation:
     drops: Drops
     predictions: dict  # name -> (force, filling time)
 
+    def drop_table(self):
+        """Every drop with every prediction.
+
+        Returns
+        -------
+        tuple
+            The columns (list of str) and the rows (list of dict): weight [lb],
+            altitude [ft], velocity [ft/s], measured force [lb] and filling time
+            [s], then each variant's peak force [lb] and filling time [s] (None
+            where it has none).
+        """
+        drops = self.drops
+        columns = ["weight_lb", "altitude_ft", "velocity_fps", "measured_force_lbs", "measured_filling_time_s"]
+        for name in self.predictions:
+            columns += [f"{name}: peak_force_lbs", f"{name}: filling_time_s"]
+        rows = []
+        for k in range(len(drops)):
+            row = {"weight_lb": float(drops.weight_lb[k]), "altitude_ft": float(drops.altitude_ft[k]),
+                   "velocity_fps": float(drops.velocity_fps[k]), "measured_force_lbs": float(drops.force_lbs[k]),
+                   "measured_filling_time_s": float(drops.filling_time_s[k])}
+            for name, (force, filling_time) in self.predictions.items():
+                for key, values in (("peak_force_lbs", force), ("filling_time_s", filling_time)):
+                    row[f"{name}: {key}"] = None if values is None or np.isnan(values[k]) else float(values[k])
+            rows.append(row)
+        return columns, rows
+
     def statistics(self):
-        """Rows: group ("W lb, h ft" or "all"), variant, quantity and the error statistics."""
+        """The error statistics of every variant, per group.
+
+        Returns
+        -------
+        list of dict
+            Rows of :data:`STATISTICS_COLUMNS`: group ("W lb, h ft", "W lb, all"
+            or "all"), variant, quantity ("peak force" or "filling time") and
+            :func:`error_statistics`.
+        """
         rows = []
         groups = [(f"{w:.0f} lb, {h:.0f} ft", (self.drops.weight_lb == w) & (self.drops.altitude_ft == h))
                   for w, h in self.drops.groups()]
@@ -192,7 +373,19 @@ class Validation:
 
 
 def validate(weight_lb=None, altitude_ft=None):
-    """Score the paper's values and this project's variants against the measured drops."""
+    """Score the paper's values and this project's variants against the measured drops.
+
+    Parameters
+    ----------
+    weight_lb : float, optional
+        Only this test weight's drops [lb].
+    altitude_ft : float, optional
+        Only this test altitude's drops [ft].
+
+    Returns
+    -------
+    Validation
+    """
     drops = Drops.measured(weight_lb, altitude_ft)
     predictions = {PAPER: paper_curve_at(drops)}
     for variant in VARIANTS:
@@ -200,6 +393,138 @@ def validate(weight_lb=None, altitude_ft=None):
     _, closed_time = predictions["closed, Table IV"]
     predictions[FIELD_FACTOR] = (None, field_definition_filling_time(drops, closed_time))
     return Validation(drops, predictions)
+
+
+@dataclass(frozen=True)
+class Findings:
+    """What the validation report says, read from the error statistics.
+
+    Ratios are typical predicted/measured ratios (e to the mean log ratio) of
+    the paper's closed form with Table IV porosity, over the drops named.
+    """
+
+    #: Weight [lb] -> the filling-time ratio over that weight's drops.
+    filling_time_ratio: dict
+    #: Scatter (rms log ratio) and median error [%] of the peak force over all drops.
+    force_rms_log_ratio: float
+    force_median_error_percent: float
+    #: Median error [%] of the paper's own calculated curve's peak force over the drops it covers.
+    paper_force_median_error_percent: float
+    #: The peak-force ratio at 820 lb, with Table IV and with Table V porosity.
+    heavy_force_ratio: float
+    heavy_force_ratio_table_v: float
+    #: (variant, quantity, group, its rms log ratio, the closed form's) of each refinement judged.
+    refinements: tuple
+    #: The name of the out-of-sample field-definition variant.
+    field_factor: str = FIELD_FACTOR
+
+
+#: The refinements judged against the paper's closed form: (variant, quantity, group).
+REFINEMENTS = (
+    ("numerical, Table IV", "peak force", "all"),
+    ("numerical, Table IV", "filling time", "all"),
+    ("closed, Table V", "peak force", "820 lb, all"),
+    (FIELD_FACTOR, "filling time", "all"),
+)
+
+
+def findings(statistics):
+    """The numbers the validation report states.
+
+    Parameters
+    ----------
+    statistics : list of dict
+        :meth:`Validation.statistics` of all 76 drops.
+
+    Returns
+    -------
+    Findings
+    """
+    base = VARIANTS[0].name
+
+    def stat(group, variant, quantity, key):
+        return next(r[key] for r in statistics
+                    if r["group"] == group and r["variant"] == variant and r["quantity"] == quantity)
+
+    def ratio(group, variant, quantity):
+        return float(np.exp(stat(group, variant, quantity, "mean_log_ratio")))
+
+    return Findings(
+        filling_time_ratio={w: ratio(f"{w} lb, all", base, "filling time") for w in TEST_WEIGHTS_LB},
+        force_rms_log_ratio=stat("all", base, "peak force", "rms_log_ratio"),
+        force_median_error_percent=stat("all", base, "peak force", "median_abs_error_percent"),
+        paper_force_median_error_percent=stat("all", PAPER, "peak force", "median_abs_error_percent"),
+        heavy_force_ratio=ratio("820 lb, all", base, "peak force"),
+        heavy_force_ratio_table_v=ratio("820 lb, all", "closed, Table V", "peak force"),
+        refinements=tuple((variant, quantity, group, stat(group, variant, quantity, "rms_log_ratio"),
+                           stat(group, base, quantity, "rms_log_ratio"))
+                          for variant, quantity, group in REFINEMENTS),
+    )
+
+
+#: Snatch velocities of the theory's curves in the validation figures [ft/s].
+FIGURE_VELOCITIES_FPS = np.linspace(150.0, 500.0, 71)
+#: Points of the least-squares curves drawn in the validation figures.
+FIGURE_CURVE_POINTS = 100
+
+
+@dataclass(frozen=True)
+class FigurePanel:
+    """One altitude's panel of a validation figure (as the paper's Figs 3-8).
+
+    Each item is (snatch velocities [ft/s], values [lb or s]), or None where
+    there is nothing to draw.
+    """
+
+    #: The measured drops, and the power law through them (:func:`measured_curve`).
+    measured: tuple
+    measured_curve: tuple | None
+    #: This project's closed form with Table IV porosity.
+    theory: tuple
+    #: The paper's calculated rows, and the least-squares polynomial through them (as scored).
+    paper: tuple | None
+    paper_curve: tuple | None
+
+
+def figure_panels(drops, weight_lb):
+    """The panels of the two validation figures of one weight: force and filling time.
+
+    Parameters
+    ----------
+    drops : Drops
+        The measured drops (all weights; this weight's are drawn).
+    weight_lb : int
+        One of the test weights [lb].
+
+    Returns
+    -------
+    dict
+        Quantity (``"force_lbs"``, ``"filling_time_s"``) -> test altitude [ft] -> :class:`FigurePanel`.
+    """
+    canopy = Canopy(**TEST_CANOPY)
+    calculated = load_rows("calculated")
+    grid = FIGURE_VELOCITIES_FPS
+    solutions = {h: solve_opening(weight_lb, grid, canopy, TableIVPorosity(weight_lb), altitude_ft=h)
+                 for h in TEST_ALTITUDES_FT}
+    panels = {}
+    for quantity, solved in (("force_lbs", "peak_force_lbs"), ("filling_time_s", "filling_time_s")):
+        panels[quantity] = {}
+        for altitude in TEST_ALTITUDES_FT:
+            mask = (drops.weight_lb == weight_lb) & (drops.altitude_ft == altitude)
+            v, measured = drops.velocity_fps[mask], getattr(drops, quantity)[mask]
+            rows = [r for r in calculated if r.weight_lb == weight_lb and r.altitude_ft == altitude]
+            paper_v = np.array([r.velocity_fps for r in rows])
+            paper_values = np.array([getattr(r, quantity) for r in rows])
+            paper_grid = np.linspace(paper_v.min(), paper_v.max(), FIGURE_CURVE_POINTS) if len(rows) > 1 else None
+            panels[quantity][altitude] = FigurePanel(
+                measured=(v, measured),
+                measured_curve=measured_curve(v, measured, FIGURE_CURVE_POINTS) if len(v) > 1 else None,
+                theory=(grid, getattr(solutions[altitude], solved)),
+                paper=(paper_v, paper_values) if rows else None,
+                paper_curve=(None if paper_grid is None else
+                             (paper_grid, np.polyval(least_squares_curve(paper_v, paper_values), paper_grid))),
+            )
+    return panels
 
 
 @dataclass
@@ -226,6 +551,15 @@ def compare_calculated_tables(solver="closed"):
 
     The canopy is :data:`~jsbchute.paper.TEST_CANOPY` and the porosity Table IV's
     for the row's weight and altitude.
+
+    Parameters
+    ----------
+    solver : {"closed", "numerical"}
+        The opening model.
+
+    Returns
+    -------
+    TableComparison
     """
     rows = load_rows("calculated")
     drops = Drops(*(np.array([getattr(r, name) for r in rows]) for name in

@@ -1,0 +1,434 @@
+"""What each ``jsbchute`` command does, callable from Python.
+
+Every function computes through the layers below, writes the command's files
+and returns what it computed with the paths it wrote; :mod:`jsbchute.cli`
+only parses the command line, prints and sets the exit status. Plain numbers
+are in the paper's and JSBSim's units (lb, ft, ft/s, s); bad input raises
+:class:`~jsbchute.errors.InputError`.
+
+Examples
+--------
+>>> from jsbchute import commands
+>>> record = commands.opening(200, 250, 28, 0.05, altitude_ft=13000, max_diameter_ratio=0.70)
+>>> round(record["filling_time_s"], 3), round(record["peak_force_lbs"])
+(0.732, 3198)
+"""
+
+from pathlib import Path
+
+import numpy as np
+
+from .coupling.drop import Drop
+from .coupling.scripts import jsbsim_root, list_models
+from .errors import DropError, InputError
+from .mission.carp import find_carp
+from .mission.dispersion import ellipse_outlines, impact_arrays, outline_positions
+from .mission.montecarlo import finished_samples, run_montecarlo
+from .mission.scenario import Scenario, load_scenario
+from .opening import solve_opening
+from .opening.batch import run_batch
+from .output.kml import write_kml
+from .output.plots import (
+    plot_altitude_study,
+    plot_dispersion,
+    plot_method_comparison,
+    plot_validation,
+    plot_variations,
+    save_figure,
+)
+from .output.reports import compare_report, sensitivity_report, validation_report
+from .output.tables import RowWriter, prepare_output, write_json, write_outputs, write_rows
+from .output.text import opening_record
+from .paper import FIGURES, TEST_WEIGHTS_LB
+from .physics.atmosphere import ALTITUDE_LIMIT
+from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
+from .physics.porosity import porosity_table
+from .studies import sweeps, validation
+
+#: The altitude of the sensitivity study's figures [ft].
+SENSITIVITY_FIGURE_ALTITUDE_FT = 13000.0
+
+
+def opening(weight_lb, velocity_fps, diameter_ft, porosity, *, altitude_ft=None, sigma=None, cd=0.75,
+            max_diameter_ratio=HEMISPHERE_DIAMETER_RATIO, line_length_ft=None, solver="closed"):
+    """``jsbchute opening``: one parachute opening.
+
+    Parameters
+    ----------
+    weight_lb : float
+        Suspended weight [lb].
+    velocity_fps : float
+        Snatch velocity [ft/s].
+    diameter_ft : float
+        Nominal canopy diameter D_o [ft].
+    porosity : float, callable or str
+        Effective porosity c, ``c(sigma, velocity_fps)``, or ``"table-iv"`` / ``"table-v"``.
+    altitude_ft : float, optional
+        Snatch altitude [ft]; give it or ``sigma``.
+    sigma : float, optional
+        Density ratio instead of the altitude.
+    cd : float
+        Drag coefficient on S_o.
+    max_diameter_ratio : float
+        D_pmax/D_o.
+    line_length_ft : float, optional
+        Suspension-line length [ft]; default D_o.
+    solver : {"closed", "numerical"}
+        The opening model.
+
+    Returns
+    -------
+    dict
+        The JSON record :func:`~jsbchute.output.text.opening_record` gives
+        (filling time [s], peak force [lb], ..., status, the inputs).
+    """
+    canopy = Canopy(diameter_ft, cd, max_diameter_ratio, line_length_ft)
+    if isinstance(porosity, str):
+        porosity = porosity_table(porosity, weight_lb)
+    solution = solve_opening(weight_lb, velocity_fps, canopy, porosity, sigma=sigma, altitude_ft=altitude_ft,
+                             solver=solver)
+    inputs = {
+        "weight_lb": weight_lb, "velocity_fps": velocity_fps, "altitude_ft": altitude_ft, "diameter_ft": diameter_ft,
+        "cd": cd, "max_diameter_ratio": max_diameter_ratio,
+        "line_length_ft": float(canopy.line_length_ft), "porosity": float(solution.porosity),
+    }
+    return opening_record(solution, inputs)
+
+
+def opening_batch(cases_path, output_path, solver="closed"):
+    """``jsbchute opening --cases``: solve a CSV of cases, each bad row with its reason.
+
+    Parameters
+    ----------
+    cases_path : str or Path
+        The cases (see :mod:`jsbchute.opening.batch` for the columns).
+    output_path : str or Path
+        The CSV written: the inputs and the results.
+    solver : {"closed", "numerical"}
+        The opening model.
+
+    Returns
+    -------
+    tuple of int
+        The rows, and the rows solved.
+    """
+    return run_batch(cases_path, output_path, solver)
+
+
+def tables(solver="closed"):
+    """``jsbchute tables``: the paper's calculated Tables I and II solved again.
+
+    Parameters
+    ----------
+    solver : {"closed", "numerical"}
+        The opening model.
+
+    Returns
+    -------
+    jsbchute.studies.validation.TableComparison
+        The rows, this project's filling times [s] and forces [lb], and the differences [%].
+    """
+    return validation.compare_calculated_tables(solver)
+
+
+def _fly(drop_to_run, output, plot):
+    """Run a drop and write its outputs, also when it stops short (then re-raising)."""
+    try:
+        result = drop_to_run.run()
+    except DropError as error:
+        if error.result is not None:
+            error.paths = write_outputs(error.result, output, plot=plot)
+        raise
+    return result, write_outputs(result, output, plot=plot)
+
+
+def drop(script, output, solver="closed", plot=True):
+    """``jsbchute drop SCRIPT``: a drop from a JSBSim run script.
+
+    Parameters
+    ----------
+    script : str or Path
+        The run script (from the current folder or the JSBSim root).
+    output : str or Path
+        The folder of ``history.csv``, ``summary.json`` and ``drop.png``.
+    solver : {"closed", "numerical"}
+        The opening model for the filling time at snatch.
+    plot : bool
+        Whether to draw ``drop.png``.
+
+    Returns
+    -------
+    tuple
+        The :class:`~jsbchute.coupling.drop.DropResult` and the paths written
+        (dict: ``history``, ``summary``, ``plot``).
+
+    Raises
+    ------
+    DropError
+        If the drop cannot be set up or does not reach snatch; what was simulated
+        is written all the same, and ``error.paths`` says where.
+    """
+    return _fly(Drop(script, solver=solver), Path(output), plot)
+
+
+def drop_release(model, altitude_ft, velocity_fps, output, heading_deg=0.0, deploy_delay_s=1.0, solver="closed",
+                 plot=True):
+    """``jsbchute drop --model``: a drop of a model released level.
+
+    Parameters
+    ----------
+    model : str
+        A model under ``aircraft/`` (see :func:`~jsbchute.coupling.scripts.list_models`).
+    altitude_ft : float
+        Release altitude [ft].
+    velocity_fps : float
+        Release airspeed [ft/s].
+    output : str or Path
+        The folder of the outputs; the run script goes to its ``jsbsim/``.
+    heading_deg : float
+        Release heading [deg].
+    deploy_delay_s : float
+        Deployment after release [s].
+    solver : {"closed", "numerical"}
+        The opening model.
+    plot : bool
+        Whether to draw ``drop.png``.
+
+    Returns
+    -------
+    tuple
+        The :class:`~jsbchute.coupling.drop.DropResult` and the paths written.
+
+    Raises
+    ------
+    InputError
+        If the model does not exist.
+    DropError
+        As :func:`drop`.
+    """
+    output = Path(output)
+    known = list_models()
+    if model not in known:
+        raise InputError(f"model {model!r} does not exist under {jsbsim_root() / 'aircraft'}; "
+                         f"models: {', '.join(known)}")
+    release = Drop.from_options(model, altitude_ft, velocity_fps, heading_deg, deploy_delay_s,
+                                directory=output / "jsbsim", solver=solver)
+    return _fly(release, output, plot)
+
+
+def validate(output):
+    """``jsbchute validate``: every field drop scored; statistics, Figs 3-8 and a report.
+
+    Parameters
+    ----------
+    output : str or Path
+        The folder written.
+
+    Returns
+    -------
+    tuple
+        The :class:`~jsbchute.studies.validation.Validation`, its
+        :class:`~jsbchute.studies.validation.Findings`, and the paths written
+        (dict: ``drops``, ``statistics`` (CSV), ``figures`` (list), ``report``).
+    """
+    directory = prepare_output(output)
+    scored = validation.validate()
+    statistics = scored.statistics()
+    columns, rows = scored.drop_table()
+    paths = {"drops": write_rows(directory / "validation-drops.csv", columns, rows),
+             "statistics": write_rows(directory / "validation-statistics.csv", validation.STATISTICS_COLUMNS,
+                                       statistics)}
+    figures = []
+    for weight in TEST_WEIGHTS_LB:
+        for quantity, panels in validation.figure_panels(scored.drops, weight).items():
+            number = FIGURES[weight][0 if quantity == "force_lbs" else 1]
+            name = f"fig{number}-{'force' if quantity == 'force_lbs' else 'filling-time'}-{weight}lb.png"
+            figures.append(save_figure(plot_validation(weight, quantity, panels), directory / name))
+    paths["figures"] = figures
+    found = validation.findings(statistics)
+    paths["report"] = directory / "validation-report.md"
+    paths["report"].write_text(validation_report(found, statistics, figures))
+    return scored, found, paths
+
+
+def _progress(total, description, enabled):
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=description, unit="case", leave=False, disable=not enabled)
+
+
+def altitude_study(output, weights=TEST_WEIGHTS_LB, altitudes=sweeps.DEFAULT_ALTITUDES_FT, velocities=None,
+                   trajectory=False, progress=True):
+    """``jsbchute altitude-study``: force and filling time against snatch velocity by altitude (Figs 9-11).
+
+    Parameters
+    ----------
+    output : str or Path
+        The folder written; the CSV takes each row as it is finished.
+    weights : sequence of int
+        Test weights [lb]: 200, 440, 820.
+    altitudes : sequence of float
+        Altitudes [ft].
+    velocities : array_like, optional
+        Snatch velocities (with ``trajectory``, release airspeeds) [ft/s];
+        default 150 to 500 by 10 (by 25 with ``trajectory``).
+    trajectory : bool
+        Fly JSBSim drops of the flat28 models instead of the closed form.
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    tuple
+        The points ((weight [lb], altitude [ft]) -> velocities [ft/s], forces
+        [lb], filling times [s]) and the paths written (dict: ``csv``, ``plot``).
+    """
+    weights = sweeps.check_weights(weights)
+    ALTITUDE_LIMIT.check("altitude_ft", altitudes)
+    velocities = (sweeps.velocity_range(150.0, 500.0, 25.0 if trajectory else 10.0) if velocities is None
+                  else np.asarray(velocities, dtype=float))
+    directory = prepare_output(output)
+    name = "altitude-study-trajectory" if trajectory else "altitude-study"
+    study = sweeps.trajectory_altitude_study if trajectory else sweeps.altitude_study
+    total = len(weights) * len(altitudes) * len(velocities)
+    with RowWriter(directory / f"{name}.csv", sweeps.TRAJECTORY_COLUMNS if trajectory else sweeps.ALTITUDE_COLUMNS) as writer, \
+            _progress(total, name, progress) as bar:
+        points = study(writer, weights, altitudes, velocities, bar)
+    figure = plot_altitude_study(points, sweeps.measured_force_curves(weights))
+    return points, {"csv": writer.path, "plot": save_figure(figure, directory / f"{name}.png")}
+
+
+def sensitivity(output, velocities=None, progress=True):
+    """``jsbchute sensitivity``: section 9's variations of D_pmax, C_D and the porosity.
+
+    Parameters
+    ----------
+    output : str or Path
+        The folder written.
+    velocities : array_like, optional
+        Snatch velocities [ft/s]; default 200 to 450 by 10.
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    tuple
+        The changes at 400 ft/s (list of dict, see
+        :func:`~jsbchute.studies.sweeps.sensitivity_changes`) and the paths
+        written (dict: ``csv``, ``changes``, ``figures`` (list), ``report``).
+    """
+    velocities = sweeps.velocity_range(200.0, 450.0, 10.0) if velocities is None else np.asarray(velocities, dtype=float)
+    directory = prepare_output(output)
+    with RowWriter(directory / "sensitivity.csv", sweeps.SENSITIVITY_COLUMNS) as writer, \
+            _progress(sweeps.sensitivity_sweeps(), "sensitivity", progress) as bar:
+        results = sweeps.sensitivity_study(writer, velocities, bar)
+    changes = sweeps.sensitivity_changes(results, velocities)
+    paths = {"csv": writer.path,
+             "changes": write_rows(directory / "sensitivity-changes.csv", list(changes[0]), changes)}
+    altitude = SENSITIVITY_FIGURE_ALTITUDE_FT
+    figures = []
+    for weight in TEST_WEIGHTS_LB:
+        series = {case: values for (case, w, h), values in results.items() if w == weight and h == altitude}
+        figure = plot_variations(velocities, series, f"Section 9 variations, {weight} lb at {altitude:,.0f} ft")
+        figures.append(save_figure(figure, directory / f"sensitivity-{weight}lb-{altitude:.0f}ft.png"))
+    paths["figures"] = figures
+    paths["report"] = directory / "sensitivity-report.md"
+    paths["report"].write_text(sensitivity_report(changes, figures))
+    return changes, paths
+
+
+def compare(output, ramp_time_s=1.0):
+    """``jsbchute compare``: this theory against full drag at snatch and drag-area ramps, at the field drops.
+
+    Parameters
+    ----------
+    output : str or Path
+        The folder written.
+    ramp_time_s : float
+        Ramp time of the ramped drag area [s].
+
+    Returns
+    -------
+    tuple
+        The statistics of each method (list of dict, see
+        :func:`~jsbchute.studies.sweeps.method_statistics`) and the paths
+        written (dict: ``csv``, ``statistics``, ``plot``, ``report``).
+    """
+    directory = prepare_output(output)
+    with RowWriter(directory / "compare.csv", sweeps.COMPARE_COLUMNS) as writer:
+        drops, forces = sweeps.compare_methods(writer, ramp_time_s)
+    statistics = sweeps.method_statistics(drops, forces)
+    paths = {"csv": writer.path,
+             "statistics": write_rows(directory / "compare-statistics.csv", list(statistics[0]), statistics),
+             "plot": save_figure(plot_method_comparison(drops.force_lbs, forces), directory / "compare.png")}
+    paths["report"] = directory / "compare-report.md"
+    paths["report"].write_text(compare_report(statistics, ramp_time_s, paths["plot"]))
+    return statistics, paths
+
+
+def _scenario(scenario):
+    return scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+
+
+def carp(scenario):
+    """``jsbchute carp``: the computed air release point of a mission.
+
+    Parameters
+    ----------
+    scenario : str, Path or jsbchute.mission.scenario.Scenario
+        The mission, or its TOML file.
+
+    Returns
+    -------
+    dict
+        :func:`~jsbchute.mission.carp.find_carp`'s: ``status`` (``"ok"`` when it
+        converged), the release point [deg], its offsets [ft], times [s], the opening.
+    """
+    return find_carp(_scenario(scenario))
+
+
+def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, workers=None, progress=True):
+    """``jsbchute montecarlo``: sampled drops from the CARP on Dask, their dispersion, plot and KML.
+
+    Parameters
+    ----------
+    scenario : str, Path or jsbchute.mission.scenario.Scenario
+        The mission, or its TOML file.
+    samples : int
+        Number of drops.
+    output : str or Path
+        The folder written (``samples.csv`` row by row, resumable).
+    seed : int
+        Seed of the sampled inputs.
+    scheduler : str, optional
+        Address of a Dask scheduler; default an embedded local cluster.
+    resume : bool
+        Run only the samples missing from ``output``.
+    workers : int, optional
+        Workers of the embedded cluster; default one per core.
+    progress : bool
+        Show a progress bar.
+
+    Returns
+    -------
+    tuple
+        The CARP (dict), the dispersion (dict, see
+        :func:`~jsbchute.mission.dispersion.dispersion`: CEP and ellipses [ft],
+        percentiles [lb, s]) and the paths written (dict: ``samples``, ``run``,
+        ``summary``, ``plot`` (with 3 finished samples or more), ``kml``).
+    """
+    scenario = _scenario(scenario)
+    paths, carp_found, result = run_montecarlo(scenario, samples, seed, output, scheduler, resume, workers, progress)
+    directory = paths["samples"].parent
+    paths["summary"] = write_json(directory / "summary.json", {"carp": carp_found, **result})
+    impacts = impact_arrays(finished_samples(paths["samples"], samples))
+    outlines = ellipse_outlines(result)
+    name = Path(scenario.path).name
+    if result["ok"] >= 3:
+        figure = plot_dispersion(impacts, result, outlines, f"{name}: {result['ok']} drops")
+        paths["plot"] = save_figure(figure, directory / "dispersion.png")
+    target = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)
+    paths["kml"] = write_kml(directory / "impacts.kml", name, target,
+                             (carp_found["release_latitude_deg"], carp_found["release_longitude_deg"]), impacts,
+                             outline_positions(outlines, *target))
+    return carp_found, result, paths

@@ -1,0 +1,55 @@
+"""A Monte Carlo run's impacts, target, release point and dispersion ellipses as KML, from values."""
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+
+def write_kml(path, scenario_name, target_deg, release_deg, impacts, ellipses_deg):
+    """Write the KML file of a Monte Carlo run.
+
+    Parameters
+    ----------
+    path : str or Path
+        The ``.kml`` file.
+    scenario_name : str
+        The scenario's file name, for the document's name.
+    target_deg : tuple of float
+        Latitude and longitude of the drop zone [deg].
+    release_deg : tuple of float
+        Latitude and longitude of the computed air release point [deg].
+    impacts : jsbchute.mission.dispersion.Impacts
+        The finished samples: ``sample``, ``latitude_deg`` [deg], ``longitude_deg`` [deg]
+        and ``peak_force_lbs`` [lb], one entry per sample.
+    ellipses_deg : dict of str to list of tuple
+        Label (``"50%"``) -> the (latitude, longitude) points [deg] around that ellipse.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    kml = ET.Element("kml", xmlns="http://www.opengis.net/kml/2.2")
+    document = ET.SubElement(kml, "Document")
+    ET.SubElement(document, "name").text = f"jsbchute Monte Carlo: {scenario_name}"
+
+    def placemark(name, latitude, longitude, folder=document):
+        mark = ET.SubElement(folder, "Placemark")
+        ET.SubElement(mark, "name").text = name
+        point = ET.SubElement(mark, "Point")
+        ET.SubElement(point, "coordinates").text = f"{longitude:.8f},{latitude:.8f},0"
+
+    placemark("drop zone (target)", *target_deg)
+    placemark("computed air release point", *release_deg)
+    folder = ET.SubElement(document, "Folder")
+    ET.SubElement(folder, "name").text = "impact points"
+    for sample, latitude, longitude, force in zip(impacts.sample, impacts.latitude_deg, impacts.longitude_deg,
+                                                  impacts.peak_force_lbs):
+        placemark(f"sample {sample}: {force:.0f} lb", latitude, longitude, folder)
+    for label, points in ellipses_deg.items():
+        mark = ET.SubElement(document, "Placemark")
+        ET.SubElement(mark, "name").text = f"{label} dispersion ellipse"
+        line = ET.SubElement(mark, "LineString")
+        ET.SubElement(line, "coordinates").text = " ".join(f"{lon:.8f},{lat:.8f},0" for lat, lon in points)
+    path = Path(path)
+    ET.ElementTree(kml).write(path, xml_declaration=True, encoding="utf-8")
+    return path
