@@ -150,7 +150,7 @@ def _run_drop(args):
             if missing:
                 raise InputError(f"--model needs {' and '.join(missing)}")
             name = f"{args.model}-{args.altitude}-{args.velocity}".replace(" ", "")
-            result, paths = commands.drop_release(
+            result, paths = commands.drop_model(
                 args.model, to_default_unit(args.altitude, "length", "altitude"),
                 to_default_unit(args.velocity, "velocity", "velocity"), args.output or DEFAULT_OUTPUT_ROOT / name,
                 args.heading, args.deploy_delay, args.solver, plot=not args.no_plot)

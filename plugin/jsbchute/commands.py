@@ -171,7 +171,7 @@ def drop(script, output, solver="closed", plot=True):
     return _fly(Drop(script, solver=solver), Path(output), plot)
 
 
-def drop_release(model, altitude_ft, velocity_fps, output, heading_deg=0.0, deploy_delay_s=1.0, solver="closed",
+def drop_model(model, altitude_ft, velocity_fps, output, heading_deg=0.0, deploy_delay_s=1.0, solver="closed",
                  plot=True):
     """``jsbchute drop --model``: a drop of a model released level.
 
@@ -211,9 +211,9 @@ def drop_release(model, altitude_ft, velocity_fps, output, heading_deg=0.0, depl
     if model not in known:
         raise InputError(f"model {model!r} does not exist under {jsbsim_root() / 'aircraft'}; "
                          f"models: {', '.join(known)}")
-    release = Drop.from_options(model, altitude_ft, velocity_fps, heading_deg, deploy_delay_s,
+    level_release = Drop.from_options(model, altitude_ft, velocity_fps, heading_deg, deploy_delay_s,
                                 directory=output / "jsbsim", solver=solver)
-    return _fly(release, output, plot)
+    return _fly(level_release, output, plot)
 
 
 def validate(output):

@@ -194,5 +194,24 @@ class Limit:
 
 
 def check_range(name, value, low, high, unit="", low_inclusive=True, high_inclusive=True):
-    """Return ``value`` as a float array, or raise :class:`InputError` (see :class:`Limit`)."""
+    """Check ``value`` against a range declared on the spot (see :class:`Limit`).
+
+    Parameters
+    ----------
+    name : str
+        The input's name, for the message.
+    value : array_like of float
+        Values [in ``unit``].
+    low, high : float
+        Bounds [in ``unit``].
+    unit : str
+        Unit shown in messages.
+    low_inclusive, high_inclusive : bool
+        Whether the bounds are accepted.
+
+    Returns
+    -------
+    numpy.ndarray of float
+        ``value`` as a float array.
+    """
     return Limit(low, high, unit, low_inclusive, high_inclusive).check(name, value)

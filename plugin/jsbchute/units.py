@@ -19,7 +19,12 @@ KINDS = {
 
 @lru_cache(maxsize=1)
 def registry():
-    """The shared Pint unit registry (built once: it takes a moment)."""
+    """The shared Pint unit registry (built once: it takes a moment).
+
+    Returns
+    -------
+    pint.UnitRegistry
+    """
     import pint
 
     return pint.UnitRegistry()
@@ -40,6 +45,7 @@ def to_default_unit(text, kind, name):
     Returns
     -------
     float
+        The value in lbf, ft or ft/s.
 
     Examples
     --------

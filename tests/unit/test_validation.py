@@ -3,7 +3,17 @@
 import numpy as np
 import pytest
 from jsbchute import InputError
-from jsbchute.studies.validation import Drops, error_statistics, field_definition_filling_time, paper_curve_at, validate
+from jsbchute.studies.sweeps import measured_force_curves
+from jsbchute.studies.validation import (
+    Drops,
+    error_statistics,
+    field_definition_filling_time,
+    figure_panels,
+    measured_curve,
+    paper_curve_at,
+    power_law_fit,
+    validate,
+)
 
 
 def test_there_are_76_measured_drops():
@@ -62,3 +72,31 @@ def test_closed_form_scores_on_the_field_drops():
     heavy_time = next(r for r in rows if r["group"] == "820 lb, all" and r["variant"] == "closed, Table IV"
                       and r["quantity"] == "filling time")
     assert np.exp(heavy_time["mean_log_ratio"]) < 0.5, "the heavily loaded canopy's t_f is far too short"
+
+
+def test_power_law_fit_recovers_k_and_n():
+    v = np.array([200.0, 260.0, 330.0, 410.0])
+    k, n = power_law_fit(v, 0.04 * v**2.3)
+    assert k == pytest.approx(0.04) and n == pytest.approx(2.3)
+
+
+def test_measured_curves_are_monotonic_where_a_cubic_swings():
+    # 440 lb at 21,000 ft: seven scattered drops, through which the cubic turned twice.
+    drops = Drops.measured(weight_lb=440, altitude_ft=21000)
+    grid, force = measured_curve(drops.velocity_fps, drops.force_lbs, 60)
+    assert grid[0] == drops.velocity_fps.min() and grid[-1] == drops.velocity_fps.max()
+    assert np.all(np.diff(force) < 0) or np.all(np.diff(force) > 0)
+    curves = measured_force_curves([440])
+    assert set(curves) == {(440, 6000.0), (440, 13000.0), (440, 21000.0)}
+    np.testing.assert_allclose(curves[(440, 21000.0)][1], force)
+
+
+def test_figure_panels_draw_the_scored_paper_curve():
+    panels = figure_panels(Drops.measured(), 440)
+    panel = panels["force_lbs"][13000.0]
+    assert len(panel.measured[0]) == 10 and panel.measured_curve is not None
+    # The paper's curve drawn is the one scored: read at the drops it matches paper_curve_at.
+    grid, curve = panel.paper_curve
+    drops = Drops(np.full(3, 440.0), np.full(3, 13000.0), grid[[0, 50, 99]], np.ones(3), np.ones(3))
+    np.testing.assert_allclose(paper_curve_at(drops)[0], curve[[0, 50, 99]])
+    assert figure_panels(Drops.measured(), 820)["force_lbs"][6000.0].paper is None

@@ -162,7 +162,18 @@ class Distribution:
         return cls(kind, values)
 
     def sample(self, rng):
-        """One draw from ``rng`` (a :class:`numpy.random.Generator`), in the input's units."""
+        """One draw.
+
+        Parameters
+        ----------
+        rng : numpy.random.Generator
+            The sample's generator.
+
+        Returns
+        -------
+        float
+            A value in the uncertain input's units.
+        """
         if self.kind == "normal":
             return float(rng.normal(*self.parameters))
         if self.kind == "uniform":
@@ -170,7 +181,13 @@ class Distribution:
         return float(rng.triangular(*self.parameters))
 
     def bounds(self):
-        """The range a sample can take (normal: +-6 sd), as (low, high) in the input's units."""
+        """The range a sample can take (normal: +-6 sd).
+
+        Returns
+        -------
+        tuple of float
+            Low and high, in the uncertain input's units.
+        """
         if self.kind == "normal":
             mean, sd = self.parameters
             return mean - 6 * sd, mean + 6 * sd

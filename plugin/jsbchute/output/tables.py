@@ -36,7 +36,13 @@ class RowWriter:
             self.writer.writeheader()
 
     def write(self, row):
-        """Write one row (a dict by column) and flush it to the file."""
+        """Write one row and flush it to the file.
+
+        Parameters
+        ----------
+        row : dict
+            Values by column (floats in the units of the column's name).
+        """
         self.writer.writerow({key: "" if value is None else f"{value:.{self.digits}g}" if isinstance(value, float)
                               else value for key, value in row.items()})
         self.handle.flush()

@@ -95,7 +95,13 @@ class Drops:
         return self.weight_lb.size
 
     def groups(self):
-        """The (weight [lb], altitude [ft]) pairs present, in order."""
+        """The groups present.
+
+        Returns
+        -------
+        list of tuple
+            The (weight [lb], altitude [ft]) pairs, sorted.
+        """
         return sorted({(float(w), float(h)) for w, h in zip(self.weight_lb, self.altitude_ft)})
 
 
@@ -537,12 +543,24 @@ class TableComparison:
 
     @property
     def filling_time_error_percent(self):
-        """This project's filling time against the paper's, in percent."""
+        """This project's filling time against the paper's.
+
+        Returns
+        -------
+        numpy.ndarray
+            The difference per row [%].
+        """
         return 100.0 * (self.filling_time_s / np.array([r.filling_time_s for r in self.rows]) - 1.0)
 
     @property
     def force_error_percent(self):
-        """This project's peak force against the paper's, in percent."""
+        """This project's peak force against the paper's.
+
+        Returns
+        -------
+        numpy.ndarray
+            The difference per row [%].
+        """
         return 100.0 * (self.force_lbs / np.array([r.force_lbs for r in self.rows]) - 1.0)
 
 
