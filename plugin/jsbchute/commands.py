@@ -22,7 +22,7 @@ from .coupling.drop import Drop
 from .coupling.scripts import jsbsim_root, list_models
 from .errors import DropError, InputError
 from .mission.carp import find_carp
-from .mission.dispersion import ellipse_outlines, impact_arrays, outline_positions
+from .mission.dispersion import MIN_IMPACTS, ellipse_outlines, impact_arrays, outline_positions
 from .mission.montecarlo import finished_samples, run_montecarlo
 from .mission.scenario import Scenario, load_scenario
 from .opening import solve_opening
@@ -415,7 +415,7 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
         The CARP (dict), the dispersion (dict, see
         :func:`~jsbchute.mission.dispersion.dispersion`: CEP and ellipses [ft],
         percentiles [lb, s]) and the paths written (dict: ``samples``, ``run``,
-        ``summary``, ``plot`` (with 3 finished samples or more), ``kml``).
+        ``summary``, ``plot`` (with a dispersion to draw), ``kml``).
     """
     scenario = _scenario(scenario)
     paths, carp_found, result = run_montecarlo(scenario, samples, seed, output, scheduler, resume, workers, progress)
@@ -424,7 +424,7 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
     impacts = impact_arrays(finished_samples(paths["samples"], samples))
     outlines = ellipse_outlines(result)
     name = Path(scenario.path).name
-    if result["ok"] >= 3:
+    if result["ok"] >= MIN_IMPACTS:
         figure = plot_dispersion(impacts, result, outlines, f"{name}: {result['ok']} drops")
         paths["plot"] = save_figure(figure, directory / "dispersion.png")
     target = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)

@@ -12,6 +12,8 @@ import numpy as np
 
 from .carp import offset_position
 
+#: Fewest finished samples that give a dispersion.
+MIN_IMPACTS = 3
 #: Probabilities of the dispersion ellipses.
 ELLIPSE_PROBABILITIES = (0.50, 0.95)
 #: Percentiles of the peak force and the filling time.
@@ -62,7 +64,7 @@ def dispersion(rows):
     Returns
     -------
     dict
-        ``samples``, ``ok``, ``failed``; with 3 finished samples or more also the
+        ``samples``, ``ok``, ``failed``; with :data:`MIN_IMPACTS` finished samples or more also the
         mean point of impact [ft], the CEP about the target and about the mean
         point [ft], the 50 % and 95 % ``ellipses`` (semi-axes [ft], bearing of the
         major axis [deg]) and the percentiles of peak force [lb] and filling time [s].
@@ -70,7 +72,7 @@ def dispersion(rows):
     impacts = impact_arrays(rows)
     north, east = impacts.north_ft, impacts.east_ft
     failures = len(rows) - len(north)
-    if len(north) < 3:
+    if len(north) < MIN_IMPACTS:
         return {"samples": len(rows), "ok": len(north), "failed": failures}
     centre = (float(north.mean()), float(east.mean()))
     covariance = np.cov(np.vstack([east, north]))
