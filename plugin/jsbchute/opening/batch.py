@@ -1,11 +1,8 @@
-"""Batch openings from a CSV file of cases: each bad row gets its reason, the rest are solved."""
-
-import csv
+"""Batch openings from the records of a cases file: each bad row gets its reason, the rest are solved."""
 
 import numpy as np
 
 from ..errors import InputError
-from ..output.tables import RowWriter
 from ..physics.atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT, density_ratio
 from ..physics.canopy import CD_LIMIT, DIAMETER_LIMIT, DIAMETER_RATIO_LIMIT, LINE_LENGTH_LIMIT, Canopy
 from ..physics.porosity import POROSITY_LIMIT
@@ -101,20 +98,3 @@ def solve_cases(records, solver="closed"):
             else:
                 results[i]["status"] = "does not fill: eqn 12 has no root (the load slows before the canopy fills)"
     return results
-
-
-def run_batch(cases_path, output_path, solver="closed"):
-    """Read ``cases_path``, solve, write ``output_path``; returns (rows, rows ok)."""
-    try:
-        with open(cases_path, newline="") as handle:
-            reader = csv.DictReader(handle)
-            records = list(reader)
-            fieldnames = list(reader.fieldnames or [])
-    except OSError as error:
-        raise InputError(f"cannot read cases file {cases_path}: {error.strerror}") from None
-    check_columns(fieldnames)
-    results = solve_cases(records, solver)
-    with RowWriter(output_path, fieldnames + list(RESULT_COLUMNS)) as writer:
-        for record, result in zip(records, results):
-            writer.write({**record, **result})
-    return len(results), sum(result["status"] == "ok" for result in results)
