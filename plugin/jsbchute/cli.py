@@ -6,13 +6,14 @@ on one line of stderr with exit status 2.
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
 from . import commands
 from .errors import DropError, InputError
 from .opening import THEORIES
-from .output.tables import summary_json
+from .output.tables import json_ready, summary_json
 from .output.text import (
     carp_summary,
     compare_summary,
@@ -234,24 +235,45 @@ def _mission_parsers(subparsers):
         description="Sampled JSBSim-coupled drops from the computed air release point: impact points, CEP, "
         "dispersion ellipses, peak-force percentiles; on an embedded Dask cluster or --scheduler.")
     montecarlo.add_argument("scenario", help="mission scenario (TOML)")
-    montecarlo.add_argument("--samples", type=int, required=True, help="number of drops")
-    montecarlo.add_argument("--seed", type=int, default=0, help="seed of the sampled inputs (default 0)")
+    montecarlo.add_argument("--samples", required=True, help="number of drops, 1 to 10,000,000")
+    montecarlo.add_argument("--seed", default="0", help="seed of the sampled inputs, 0 to 2^32 - 1 (default 0)")
     montecarlo.add_argument("--scheduler", help="address of a Dask scheduler, e.g. tcp://host:8786")
-    montecarlo.add_argument("--workers", type=int, help="workers of the embedded cluster (default: every core)")
-    montecarlo.add_argument("--output", default="jsbchute-output/montecarlo", help="output folder")
-    montecarlo.add_argument("--resume", action="store_true", help="run only the samples missing from --output")
+    montecarlo.add_argument("--workers", help="worker processes of the embedded cluster, 1 to 4 per core "
+                                              "(default: one per core)")
+    montecarlo.add_argument("--output", default="jsbchute-output/montecarlo", help="output folder (one run's)")
+    montecarlo.add_argument("--format", choices=("csv", "parquet"), default="csv", dest="output_format",
+                            help="samples as samples.csv (default) or as the part files of samples.parquet/")
+    montecarlo.add_argument("--resume", action="store_true", help="run only the samples missing from --output "
+                            "(refused if it holds another run's)")
     montecarlo.set_defaults(run=_run_montecarlo)
 
 
 def _run_carp(args):
     carp = commands.carp(args.scenario)
-    print(json.dumps(carp, indent=2) if args.json else carp_summary(carp))
+    print(json.dumps(json_ready(carp), indent=2, allow_nan=False) if args.json else carp_summary(carp))
     return 0 if carp["status"] == "ok" else 1
 
 
+def _whole(text, flag):
+    """A whole number given on the command line (``1000``, ``1_000`` or ``1e3``); its range is checked later."""
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not value.is_integer():
+        raise InputError(f"{flag} {text!r} is not a whole number")
+    return int(value)
+
+
 def _run_montecarlo(args):
-    carp, result, paths = commands.montecarlo(args.scenario, args.samples, args.output, args.seed, args.scheduler,
-                                              args.resume, args.workers)
+    carp, result, paths = commands.montecarlo(
+        args.scenario, _whole(args.samples, "--samples"), args.output, _whole(args.seed, "--seed"), args.scheduler,
+        args.resume, None if args.workers is None else _whole(args.workers, "--workers"),
+        output_format=args.output_format)
     print(montecarlo_summary(carp, result))
     _report_paths(paths)
     return 0

@@ -24,7 +24,14 @@ from .coupling.scripts import jsbsim_root, list_models
 from .errors import DropError, InputError
 from .mission.carp import find_carp
 from .mission.dispersion import MIN_IMPACTS, ellipse_outlines, impact_arrays, outline_positions
-from .mission.montecarlo import finished_samples, run_montecarlo
+from .mission.montecarlo import (
+    check_run_inputs,
+    finished_samples,
+    folder_lock,
+    output_folder,
+    run_montecarlo,
+    write_json_atomic,
+)
 from .mission.scenario import Scenario, load_scenario
 from .opening import solve_opening
 from .opening.batch import RESULT_COLUMNS, check_columns, solve_cases
@@ -38,7 +45,7 @@ from .output.plots import (
     save_figure,
 )
 from .output.reports import compare_report, sensitivity_report, validation_report
-from .output.tables import RowWriter, prepare_output, write_json, write_outputs, write_rows
+from .output.tables import RowWriter, prepare_output, write_outputs, write_rows
 from .output.text import opening_record
 from .paper import FIGURES, TEST_WEIGHTS_LB
 from .physics.atmosphere import ALTITUDE_LIMIT
@@ -400,7 +407,8 @@ def carp(scenario):
     return find_carp(_scenario(scenario))
 
 
-def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, workers=None, progress=True):
+def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, workers=None, progress=True,
+               output_format="csv"):
     """``jsbchute montecarlo``: sampled drops from the CARP on Dask, their dispersion, plot and KML.
 
     Parameters
@@ -408,19 +416,21 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
     scenario : str, Path or jsbchute.mission.scenario.Scenario
         The mission, or its TOML file.
     samples : int
-        Number of drops.
+        Number of drops, 1 to 10,000,000.
     output : str or Path
-        The folder written (``samples.csv`` row by row, resumable).
+        The run's folder, locked while the command runs (see :mod:`jsbchute.mission.montecarlo`).
     seed : int
-        Seed of the sampled inputs.
+        Seed of the sampled inputs, 0 to 2^32 - 1.
     scheduler : str, optional
-        Address of a Dask scheduler; default an embedded local cluster.
+        Address of a Dask scheduler (``tcp://host:port``); default an embedded local cluster.
     resume : bool
-        Run only the samples missing from ``output``.
+        Run only the samples missing from ``output``; refused if it is of another run.
     workers : int, optional
-        Workers of the embedded cluster; default one per core.
+        Workers of the embedded cluster, 1 to 4 per core; default one per core.
     progress : bool
         Show a progress bar.
+    output_format : {"csv", "parquet"}
+        How the samples are kept: ``samples.csv``, or the part files of ``samples.parquet/``.
 
     Returns
     -------
@@ -431,17 +441,21 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
         ``summary``, ``plot`` (with a dispersion to draw), ``kml``).
     """
     scenario = _scenario(scenario)
-    paths, carp_found, result = run_montecarlo(scenario, samples, seed, output, scheduler, resume, workers, progress)
-    directory = paths["samples"].parent
-    paths["summary"] = write_json(directory / "summary.json", {"carp": carp_found, **result})
-    impacts = impact_arrays(finished_samples(paths["samples"], samples))
-    outlines = ellipse_outlines(result)
-    name = Path(scenario.path).name
-    if result["ok"] >= MIN_IMPACTS:
-        figure = plot_dispersion(impacts, result, outlines, f"{name}: {result['ok']} drops")
-        paths["plot"] = save_figure(figure, directory / "dispersion.png")
-    target = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)
-    paths["kml"] = write_kml(directory / "impacts.kml", name, target,
-                             (carp_found["release_latitude_deg"], carp_found["release_longitude_deg"]), impacts,
-                             outline_positions(outlines, *target))
+    check_run_inputs(samples, seed, workers, scheduler, output_format)
+    directory = output_folder(output)
+    # One lock over the samples and the files drawn from them: no other run writes here meanwhile.
+    with folder_lock(directory):
+        paths, carp_found, result = run_montecarlo(scenario, samples, seed, directory, scheduler, resume, workers,
+                                                   progress, output_format=output_format)
+        paths["summary"] = write_json_atomic(directory / "summary.json", {"carp": carp_found, **result})
+        impacts = impact_arrays(finished_samples(directory, samples, output_format))
+        outlines = ellipse_outlines(result)
+        name = Path(scenario.path).name
+        if result["ok"] >= MIN_IMPACTS:
+            figure = plot_dispersion(impacts, result, outlines, f"{name}: {result['ok']} drops")
+            paths["plot"] = save_figure(figure, directory / "dispersion.png")
+        target = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)
+        paths["kml"] = write_kml(directory / "impacts.kml", name, target,
+                                 (carp_found["release_latitude_deg"], carp_found["release_longitude_deg"]), impacts,
+                                 outline_positions(outlines, *target))
     return carp_found, result, paths

@@ -36,16 +36,53 @@ SAMPLE_COLUMNS = (
 )
 
 
-def _radii_ft(latitude_deg):
-    """Meridian and prime-vertical radii of curvature of WGS84 at a latitude [ft]."""
-    s2 = math.sin(math.radians(latitude_deg)) ** 2
-    meridian = _WGS84_A_FT * (1 - _WGS84_E2) / (1 - _WGS84_E2 * s2) ** 1.5
-    prime_vertical = _WGS84_A_FT / math.sqrt(1 - _WGS84_E2 * s2)
-    return meridian, prime_vertical
+#: Iterations of the latitude from Earth-centred coordinates: each gains about three digits.
+_LATITUDE_ITERATIONS = 5
+
+
+def _earth_centred_ft(latitude_deg, longitude_deg):
+    """Earth-centred, Earth-fixed coordinates [ft] of a point on the WGS84 ellipsoid."""
+    lat, lon = math.radians(latitude_deg), math.radians(longitude_deg)
+    prime_vertical = _WGS84_A_FT / math.sqrt(1 - _WGS84_E2 * math.sin(lat) ** 2)
+    return np.array([prime_vertical * math.cos(lat) * math.cos(lon), prime_vertical * math.cos(lat) * math.sin(lon),
+                     prime_vertical * (1 - _WGS84_E2) * math.sin(lat)])
+
+
+def _north_east_axes(latitude_deg, longitude_deg):
+    """Unit vectors north and east at a point, in Earth-centred coordinates."""
+    lat, lon = math.radians(latitude_deg), math.radians(longitude_deg)
+    north = np.array([-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)])
+    east = np.array([-math.sin(lon), math.cos(lon), 0.0])
+    return north, east
+
+
+def wrap_longitude(longitude_deg):
+    """A longitude in [-180, 180) [deg].
+
+    Parameters
+    ----------
+    longitude_deg : float
+        Any longitude [deg].
+
+    Returns
+    -------
+    float
+        The same meridian, in [-180, 180) [deg].
+
+    Examples
+    --------
+    >>> wrap_longitude(180.0), wrap_longitude(539.995)
+    (-180.0, 179.995)
+    """
+    return (longitude_deg + 180.0) % 360.0 - 180.0
 
 
 def local_offset_ft(lat0, lon0, lat1, lon1):
     """Where point 1 is from point 0, on the local tangent plane at point 0 (WGS84).
+
+    Exact at any latitude and across the 180th meridian: the components along
+    point 0's north and east of the straight line between the two points on the
+    ellipsoid.
 
     Parameters
     ----------
@@ -59,13 +96,16 @@ def local_offset_ft(lat0, lon0, lat1, lon1):
     tuple of float
         North and east [ft] of point 1 from point 0.
     """
-    meridian, prime_vertical = _radii_ft(lat0)
-    return (math.radians(lat1 - lat0) * meridian,
-            math.radians(lon1 - lon0) * prime_vertical * math.cos(math.radians(lat0)))
+    chord = _earth_centred_ft(lat1, lon1) - _earth_centred_ft(lat0, lon0)
+    north, east = _north_east_axes(lat0, lon0)
+    return float(chord @ north), float(chord @ east)
 
 
 def offset_position(lat, lon, north_ft, east_ft):
     """The point at an offset from (lat, lon), on the local tangent plane there (WGS84).
+
+    The inverse of :func:`local_offset_ft`: the point of the ellipsoid whose
+    offset from (lat, lon) that function gives as ``north_ft``, ``east_ft``.
 
     Parameters
     ----------
@@ -77,11 +117,25 @@ def offset_position(lat, lon, north_ft, east_ft):
     Returns
     -------
     tuple of float
-        Latitude and longitude [deg] of the point.
+        Latitude [deg] and longitude [deg, in [-180, 180)] of the point.
     """
-    meridian, prime_vertical = _radii_ft(lat)
-    return (lat + math.degrees(north_ft / meridian),
-            lon + math.degrees(east_ft / (prime_vertical * math.cos(math.radians(lat)))))
+    # The plane's point taken down to the ellipsoid along its normal is off by about
+    # d^3 / R^2 (0.03 ft at 30,000 ft); one correction leaves micro-feet.
+    first = _down_to_ellipsoid(lat, lon, north_ft, east_ft)
+    north_error, east_error = np.subtract(local_offset_ft(lat, lon, *first), (north_ft, east_ft))
+    return _down_to_ellipsoid(lat, lon, north_ft - north_error, east_ft - east_error)
+
+
+def _down_to_ellipsoid(lat, lon, north_ft, east_ft):
+    """The point of the ellipsoid under the tangent plane's point (north, east) [ft] of (lat, lon) [deg]."""
+    north, east = _north_east_axes(lat, lon)
+    x, y, z = _earth_centred_ft(lat, lon) + north_ft * north + east_ft * east
+    distance_from_axis = math.hypot(x, y)
+    latitude = math.atan2(z, distance_from_axis * (1 - _WGS84_E2))
+    for _ in range(_LATITUDE_ITERATIONS):
+        prime_vertical = _WGS84_A_FT / math.sqrt(1 - _WGS84_E2 * math.sin(latitude) ** 2)
+        latitude = math.atan2(z + _WGS84_E2 * prime_vertical * math.sin(latitude), distance_from_axis)
+    return math.degrees(latitude), wrap_longitude(math.degrees(math.atan2(y, x)))
 
 
 def _track_axes(heading_deg):
@@ -128,6 +182,15 @@ def _drop(scenario, latitude, longitude, directory, inputs=None, still_air=False
     return drop.run()
 
 
+def _carp_drop(scenario, release, directory, which, still_air=False):
+    """A drop of the CARP's search; a drop that fails says which it was and from where."""
+    try:
+        return _drop(scenario, *release, directory, still_air=still_air)
+    except DropError as error:
+        raise DropError(f"the CARP's {which} from {release[0]:.6f}, {release[1]:.6f} failed: {error}",
+                        error.result, error.status) from None
+
+
 def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_ITERATIONS):
     """The computed air release point: where the nominal drop lands on the drop zone.
 
@@ -158,7 +221,7 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
     with tempfile.TemporaryDirectory(prefix="jsbchute-carp-") as scratch:
         history = []
         for iteration in range(1, max_iterations + 1):
-            result = _drop(scenario, *release, Path(scratch) / "drop")
+            result = _carp_drop(scenario, release, Path(scratch) / "drop", f"nominal drop {iteration}")
             s = result.summary
             miss_north, miss_east = local_offset_ft(*dz, s.landing_latitude_deg, s.landing_longitude_deg)
             miss = math.hypot(miss_north, miss_east)
@@ -166,7 +229,7 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
             if miss <= tolerance_ft:
                 break
             release = offset_position(*release, -miss_north, -miss_east)
-        still = _drop(scenario, *release, Path(scratch) / "still", still_air=True).summary
+        still = _carp_drop(scenario, release, Path(scratch) / "still", "still-air drop", still_air=True).summary
     along, across = _track_axes(scenario.heading_deg)
     offset_north, offset_east = local_offset_ft(*dz, *release)
     throw_north, throw_east = still.landing_north_ft, still.landing_east_ft
@@ -239,14 +302,15 @@ def run_sample(scenario, carp, seed, index, directory):
     -------
     dict
         A row of :data:`SAMPLE_COLUMNS` (impact [deg] and [ft] from the target,
-        peak force [lb] and [g], times [s], snatch conditions, sampled inputs).
+        peak force [lb] and [g], times [s], snatch conditions, sampled inputs);
+        None where a value does not exist (a failed drop's, an input not sampled).
     """
     inputs, turbulence_seed = sample_inputs(scenario, seed, index)
     along, _ = _track_axes(scenario.heading_deg)
     shift = scenario.true_airspeed_fps * inputs.get("release_time_s", 0.0)
     release = offset_position(carp["release_latitude_deg"], carp["release_longitude_deg"],
                               shift * along[0], shift * along[1])
-    row = dict.fromkeys(SAMPLE_COLUMNS, "")
+    row = dict.fromkeys(SAMPLE_COLUMNS)
     row.update(sample=index, turbulence_seed=turbulence_seed,
                **{f"sampled_{name}": value for name, value in inputs.items()})
     try:

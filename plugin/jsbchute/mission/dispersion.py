@@ -1,7 +1,8 @@
 """Dispersion of Monte Carlo drops: impact points, CEP, ellipses and percentiles.
 
-Every function takes the rows of ``samples.csv`` (dicts of strings, as read
-back) or the dispersion they give; positions are north and east of the target
+Every function takes the samples (rows as dicts, such as those of
+``samples.csv`` read back as strings, or a table of them, such as
+:func:`jsbchute.mission.montecarlo.finished_samples` gives) or the dispersion they give; positions are north and east of the target
 [ft] on the local tangent plane at the drop zone.
 """
 
@@ -32,13 +33,18 @@ class Impacts(NamedTuple):
     filling_time_s: np.ndarray
 
 
+#: The sample columns of :class:`Impacts` after the sample number, in its order.
+_IMPACT_COLUMNS = ("impact_latitude_deg", "impact_longitude_deg", "impact_north_ft", "impact_east_ft",
+                   "peak_force_lbs", "filling_time_s")
+
+
 def impact_arrays(rows):
     """The impacts of the samples that finished.
 
     Parameters
     ----------
-    rows : list of dict
-        Rows of ``samples.csv``; those whose status is not ``"ok"`` are left out.
+    rows : list of dict or pyarrow.Table
+        The samples (the columns of ``samples.csv``); those whose status is not ``"ok"`` are left out.
 
     Returns
     -------
@@ -46,11 +52,15 @@ def impact_arrays(rows):
         Sample numbers, impact latitude and longitude [deg], north and east of the
         target [ft], peak force [lb] and filling time [s].
     """
+    if hasattr(rows, "column_names"):  # a table: by column
+        import pyarrow.compute as pc
+
+        ok = rows.filter(pc.equal(rows["status"], "ok"))
+        return Impacts(ok["sample"].to_numpy().astype(int),
+                       *(ok[key].to_numpy(zero_copy_only=False).astype(float) for key in _IMPACT_COLUMNS))
     ok = [r for r in rows if r["status"] == "ok"]
     return Impacts(np.array([int(r["sample"]) for r in ok], dtype=int),
-                   *(np.array([float(r[key]) for r in ok]) for key in
-                     ("impact_latitude_deg", "impact_longitude_deg", "impact_north_ft", "impact_east_ft",
-                      "peak_force_lbs", "filling_time_s")))
+                   *(np.array([float(r[key]) for r in ok]) for key in _IMPACT_COLUMNS))
 
 
 def dispersion(rows):
@@ -58,8 +68,8 @@ def dispersion(rows):
 
     Parameters
     ----------
-    rows : list of dict
-        Rows of ``samples.csv``.
+    rows : list of dict or pyarrow.Table
+        The samples (see :func:`impact_arrays`).
 
     Returns
     -------

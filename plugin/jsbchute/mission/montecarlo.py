@@ -1,4 +1,4 @@
-"""Monte Carlo drops on Dask: samples appended to CSV as they finish, resumable.
+"""Monte Carlo drops on Dask: one run's samples per folder, kept as they finish, resumable.
 
 Without a scheduler address an embedded ``distributed.LocalCluster`` with one
 single-threaded worker process per core runs the samples; with
@@ -6,69 +6,232 @@ single-threaded worker process per core runs the samples; with
 installed). The work is sent in chunks of samples; each sample's inputs depend
 only on the seed and its index, so the results do not depend on the number of
 workers or on the order in which chunks finish.
+
+An output folder holds one run:
+
+``run.json``
+    What the run is: a fingerprint of the scenario's content
+    (:func:`~jsbchute.mission.scenario.fingerprint`), the SHA-256 of every model
+    and system file the drop loads (:func:`model_files`), the seed, the
+    package's version and the samples' format; and the CARP the samples fly
+    from. Written to a temporary name and renamed, so that it is whole or absent.
+``samples.csv`` (``--format csv``)
+    A row per finished sample, appended and flushed as each chunk finishes. A
+    kill or a full disk can cut only the last row; a resume drops that torn row
+    and runs its sample again.
+``samples.parquet/`` (``--format parquet``)
+    Part files ``part-NNNNNNNNNN.parquet`` (named by their first sample), one per
+    :data:`PARQUET_PART_ROWS` samples or :data:`PARQUET_PART_SECONDS`, each
+    written to a temporary name, synced and renamed: a part is whole or absent,
+    and a kill loses at most the samples of the part being gathered. Read back
+    as one dataset.
+``.jsbchute.lock``
+    Locked (``flock``) by the process using the folder for as long as it does;
+    the system releases it when that process ends, however it ends.
+
+``resume`` refuses a folder whose ``run.json`` differs from this run in any of
+its inputs, or whose samples are not this program's, and leaves it as it is.
 """
 
-import csv
+import asyncio
+import contextlib
 import json
+import math
+import numbers
 import os
+import threading
+import time
+import xml.etree.ElementTree as ET
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager, nullcontext
+from hashlib import sha256
+from importlib import metadata
 from pathlib import Path
+from urllib.parse import urlsplit
 
 import numpy as np
+import pyarrow as pa
+import pyarrow.csv as pa_csv
+import pyarrow.dataset as pa_dataset
+import pyarrow.parquet as pq
 
+from ..coupling.scripts import jsbsim_root
 from ..errors import InputError, Limit
-from ..output.tables import RowWriter, prepare_output, write_json
+from ..output.tables import RowWriter, json_ready, prepare_output
 from .carp import SAMPLE_COLUMNS, find_carp, run_samples
 from .dispersion import dispersion
+from .scenario import fingerprint
 
 #: Samples per Dask task: large enough to hide the scheduling, small enough to balance.
 CHUNK_SAMPLES = 10
-#: At least one sample and one worker.
-COUNT_LIMIT = Limit(1, np.inf)
+#: Ten million drops of about 50 ms each are six days of one core: more is a mistake.
+SAMPLES_LIMIT = Limit(1, 10_000_000)
+#: Each worker is a process running JSBSim: beyond 4 per core they only queue for the cores.
+WORKERS_LIMIT = Limit(1, 4 * (os.cpu_count() or 1))
+#: The seed: an unsigned 32-bit number (exact as a float, as the check compares).
+SEED_LIMIT = Limit(0, 2**32 - 1)
+#: The formats of the samples.
+FORMATS = ("csv", "parquet")
+#: The address schemes of a Dask scheduler (those ``distributed`` knows).
+SCHEDULER_SCHEMES = ("tcp", "tls", "inproc", "ucx", "ws", "wss")
+#: How long a scheduler has to answer before it is taken as unreachable [s].
+SCHEDULER_TIMEOUT_S = 5.0
+#: A Parquet part is written after this many samples, or this long after the last part [s].
+PARQUET_PART_ROWS = 1000
+PARQUET_PART_SECONDS = 10.0
+#: The files of a run's folder.
+RUN_FILE = "run.json"
+LOCK_FILE = ".jsbchute.lock"
+SAMPLE_FILES = {"csv": "samples.csv", "parquet": "samples.parquet"}
+#: The types of the sample columns, as read back from either format.
+SAMPLE_SCHEMA = pa.schema([(name, pa.int64() if name in ("sample", "turbulence_seed")
+                            else pa.string() if name == "status" else pa.float64()) for name in SAMPLE_COLUMNS])
+#: What identifies a run in ``run.json``: compared on ``resume``, in this order.
+IDENTITY = ("scenario_fingerprint", "model_files", "seed", "format", "jsbchute_version")
 
 
-def read_samples(path):
-    """The rows already in a ``samples.csv``.
-
-    Parameters
-    ----------
-    path : str or Path
-        The file.
+def package_version():
+    """The installed jsbchute's version.
 
     Returns
     -------
-    list of dict
-        Its rows as written (strings by column), in the file's order; empty if
-        the file does not exist.
+    str
+        The version, or ``"unknown"`` for a source tree that was never installed.
     """
-    if not Path(path).is_file():
-        return []
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
+    try:
+        return metadata.version("jsbchute")
+    except metadata.PackageNotFoundError:
+        return "unknown"
 
 
-def finished_samples(path, samples):
-    """The rows of the first ``samples`` samples in a ``samples.csv``, by sample number.
+def _whole_number(name, value, limit):
+    """``value`` as an int, if it is a whole number within ``limit``."""
+    accepted = f"give a whole number from {limit.low:,.0f} to {limit.high:,.0f}"
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise InputError(f"{name} = {value!r}: {accepted}")
+    if limit.violated(float(value)):
+        raise InputError(f"{name} = {value:,} is out of range: {accepted}")
+    return int(value)
+
+
+def check_run_inputs(samples, seed, workers=None, scheduler=None, output_format="csv"):
+    """Check what a run is asked for, before anything runs or is written.
 
     Parameters
     ----------
-    path : str or Path
-        The file.
     samples : int
-        How many samples the run has (a file may hold more, from a longer run).
+        Drops, 1 to 10,000,000.
+    seed : int
+        Seed, 0 to 2^32 - 1.
+    workers : int, optional
+        Worker processes of the embedded cluster, 1 to 4 per core.
+    scheduler : str, optional
+        A Dask scheduler's address (see :func:`check_scheduler_address`).
+    output_format : {"csv", "parquet"}
+        How the samples are kept.
 
     Returns
     -------
-    list of dict
-        The rows of samples 0 to ``samples`` - 1 that are in the file, sorted.
+    tuple
+        ``samples``, ``seed`` and ``workers`` (None if not given) as ints.
+
+    Raises
+    ------
+    InputError
+        Naming the first input that is not accepted, and what is.
     """
-    rows = [r for r in read_samples(path) if int(r["sample"]) < samples]
-    rows.sort(key=lambda r: int(r["sample"]))
-    return rows
+    if scheduler is not None:
+        check_scheduler_address(scheduler)
+    if output_format not in FORMATS:
+        raise InputError(f"format = {output_format!r} is unknown; accepted: {', '.join(FORMATS)}")
+    return (_whole_number("samples", samples, SAMPLES_LIMIT), _whole_number("seed", seed, SEED_LIMIT),
+            None if workers is None else _whole_number("workers", workers, WORKERS_LIMIT))
 
 
-def _chunks(indices, size):
-    return [indices[i:i + size] for i in range(0, len(indices), size)]
+def output_folder(output):
+    """Create a run's folder if needed and check that it can be written.
+
+    Parameters
+    ----------
+    output : str or Path
+        The folder.
+
+    Returns
+    -------
+    Path
+        ``output``.
+
+    Raises
+    ------
+    InputError
+        If it is a file, or cannot be created or written.
+    """
+    output = Path(output)
+    if output.exists() and not output.is_dir():
+        raise InputError(f"output {output} is a file; give a folder")
+    return prepare_output(output)
+
+
+def check_scheduler_address(address):
+    """Check that ``address`` looks like a Dask scheduler's.
+
+    Parameters
+    ----------
+    address : str
+        ``tcp://host:port`` (or ``tls``, ``ws``, ``wss``, ``ucx``), or ``inproc://...``.
+
+    Returns
+    -------
+    str
+        ``address``.
+
+    Raises
+    ------
+    InputError
+        If it has no known scheme, or no host and port.
+    """
+    example = "e.g. tcp://localhost:8786"
+    scheme, _, rest = address.partition("://")
+    if not rest or scheme not in SCHEDULER_SCHEMES:
+        raise InputError(f"--scheduler {address!r} is not a Dask scheduler address: give "
+                         f"{'|'.join(SCHEDULER_SCHEMES)}://host:port, {example}")
+    if scheme != "inproc":
+        try:
+            parts = urlsplit(address)
+            port = parts.port
+        except ValueError:
+            port = None
+        if not parts.hostname or port is None or not 0 < port < 65536 or parts.path not in ("", "/"):
+            raise InputError(f"--scheduler {address!r}: give a host and a port from 1 to 65535, {example}")
+    return address
+
+
+async def _identity(address):
+    from distributed.comm import connect
+
+    comm = await connect(address, timeout=SCHEDULER_TIMEOUT_S)
+    try:
+        await comm.write({"op": "identity", "reply": True})
+        return await comm.read()
+    finally:
+        comm.abort()
+
+
+def _check_scheduler(address):
+    """Ask ``address`` who it is, within :data:`SCHEDULER_TIMEOUT_S`; a server that is not a
+    Dask scheduler (or says nothing) is refused instead of waited for."""
+    # In a thread of its own: asyncio.run needs one without a running event loop (a notebook's has one).
+    with ThreadPoolExecutor(1) as pool:
+        probe = pool.submit(asyncio.run, asyncio.wait_for(_identity(address), SCHEDULER_TIMEOUT_S))
+    try:
+        answer = probe.result()
+    except (OSError, TimeoutError, asyncio.TimeoutError) as error:
+        reason = str(error) or f"no answer within {SCHEDULER_TIMEOUT_S:g} s"
+        raise InputError(f"cannot reach the Dask scheduler {address}: {reason}") from None
+    except Exception as error:  # noqa: BLE001 - whatever a server that is not Dask's makes the protocol raise
+        raise InputError(f"{address} did not answer as a Dask scheduler ({type(error).__name__}: {error})") from None
+    if not isinstance(answer, dict) or answer.get("type") != "Scheduler":
+        raise InputError(f"{address} is not a Dask scheduler (it answered {str(answer)[:80]!r})")
 
 
 @contextmanager
@@ -77,8 +240,9 @@ def _dask_client(scheduler, workers):
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
+        _check_scheduler(scheduler)
         try:
-            client = Client(scheduler, timeout="5s")
+            client = Client(scheduler, timeout=f"{SCHEDULER_TIMEOUT_S}s")
         except (OSError, TimeoutError) as error:
             raise InputError(f"cannot reach the Dask scheduler {scheduler}: {error}") from None
         with client:
@@ -89,30 +253,558 @@ def _dask_client(scheduler, workers):
         yield client
 
 
+# -- the files of the model ------------------------------------------------------------------------------------
+
+
+def _model_file(root, aircraft, name, system):
+    """Where JSBSim finds a file named in a model's ``file`` attribute (FGModel and FGFCS's search)."""
+    relative = name if name.endswith(".xml") else f"{name}.xml"
+    places = [aircraft] + ([aircraft / "Systems", root / "systems"] if system else [])
+    return next((place / relative for place in places if (place / relative).is_file()), None)
+
+
+def model_files(model, root=None):
+    """The files JSBSim reads for a model: its XML and every file it includes, with their SHA-256.
+
+    Parameters
+    ----------
+    model : str
+        A model under ``root``/aircraft.
+    root : str or Path, optional
+        The JSBSim root; default :func:`~jsbchute.coupling.scripts.jsbsim_root`, the one the drops use.
+
+    Returns
+    -------
+    dict of str to str
+        Path relative to the root (or absolute, outside it) -> ``sha256:`` and the digest, sorted.
+
+    Raises
+    ------
+    InputError
+        If a file cannot be read or is not XML.
+    """
+    root = Path(root or jsbsim_root()).resolve()
+    aircraft = root / "aircraft" / model
+    found, pending = {}, [aircraft / f"{model}.xml"]
+    while pending:
+        path = pending.pop().resolve()
+        key = str(path.relative_to(root)) if path.is_relative_to(root) else str(path)
+        if key in found:
+            continue
+        try:
+            data = path.read_bytes()
+            document = ET.fromstring(data)
+        except (OSError, ET.ParseError) as error:
+            raise InputError(f"model file {path} cannot be read: {getattr(error, 'strerror', None) or error}") from None
+        found[key] = "sha256:" + sha256(data).hexdigest()
+        for element in document.iter():
+            name = element.get("file")
+            if name:
+                included = _model_file(root, aircraft, name, element.tag == "system")
+                if included is not None:
+                    pending.append(included)
+    return dict(sorted(found.items()))
+
+
+# -- the lock --------------------------------------------------------------------------------------------------
+
+_held = {}
+_held_guard = threading.Lock()
+
+
+@contextmanager
+def folder_lock(directory):
+    """Hold the lock of a run's folder: a second run on it, in any process, is refused.
+
+    Re-entrant within a thread (a command holds it around a run that takes it
+    again). The lock is an ``flock`` on the folder's ``.jsbchute.lock``, which
+    the system releases when the process ends, also when it is killed.
+
+    Parameters
+    ----------
+    directory : Path
+        The folder (it must exist).
+
+    Raises
+    ------
+    InputError
+        If another process or thread uses the folder.
+    """
+    import fcntl
+
+    key = Path(directory).resolve()
+    with _held_guard:
+        owner = _held.get(key)
+        if owner is not None and owner[0] != threading.get_ident():
+            raise InputError(f"output folder {directory} is in use by another run in this process; "
+                             "give another --output")
+        if owner is not None:
+            _held[key] = (owner[0], owner[1], owner[2] + 1)
+        else:
+            try:
+                descriptor = os.open(key / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644)
+            except OSError as error:
+                raise InputError(f"cannot lock output folder {directory}: {error.strerror}") from None
+            try:
+                fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                holder = os.pread(descriptor, 32, 0).decode(errors="replace").strip()
+                os.close(descriptor)
+                raise InputError(f"output folder {directory} is in use by another jsbchute montecarlo"
+                                 + (f" (process {holder})" if holder else "")
+                                 + "; wait for it to end, or give another --output") from None
+            os.ftruncate(descriptor, 0)
+            os.pwrite(descriptor, f"{os.getpid()}\n".encode(), 0)
+            _held[key] = (threading.get_ident(), descriptor, 1)
+    try:
+        yield
+    finally:
+        with _held_guard:
+            thread, descriptor, depth = _held.pop(key)
+            if depth > 1:
+                _held[key] = (thread, descriptor, depth - 1)
+            else:
+                # The file stays: removing it would let a process that opened it lock a deleted file.
+                os.ftruncate(descriptor, 0)
+                os.close(descriptor)
+
+
+# -- run.json --------------------------------------------------------------------------------------------------
+
+
+def write_json_atomic(path, value):
+    """Write ``value`` as JSON (non-finite numbers as null) to a temporary file and rename it to ``path``.
+
+    Parameters
+    ----------
+    path : Path
+        The file.
+    value : object
+        Dicts, lists, numbers, strings.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be written.
+    """
+    temporary = path.with_name(f".{path.name}.tmp")
+    try:
+        temporary.write_text(json.dumps(json_ready(value), indent=2, allow_nan=False) + "\n")
+        os.replace(temporary, path)
+    except OSError as error:
+        with contextlib.suppress(OSError):
+            temporary.unlink()
+        raise InputError(f"cannot write {path}: {error.strerror}") from None
+    return path
+
+
+def read_run(path):
+    """The ``run.json`` of a folder, checked.
+
+    Parameters
+    ----------
+    path : Path
+        The file.
+
+    Returns
+    -------
+    dict
+        Its content: the keys of :data:`IDENTITY`, ``carp`` and the informative ``scenario``.
+
+    Raises
+    ------
+    InputError
+        If it cannot be read or is not what this program writes.
+    """
+    def damaged(reason):
+        return InputError(f"{path} is damaged ({reason}); this folder cannot be resumed: give another --output")
+
+    try:
+        run = json.loads(path.read_bytes())
+    except OSError as error:
+        raise InputError(f"cannot read {path}: {error.strerror}") from None
+    except (UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise damaged(f"not JSON: {error}") from None
+    if not isinstance(run, dict):
+        raise damaged("not a JSON object")
+    missing = [key for key in (*IDENTITY, "carp") if key not in run]
+    if missing:
+        raise damaged(f"no {', '.join(missing)}")
+    carp = run["carp"]
+    point = [carp.get(k) for k in ("release_latitude_deg", "release_longitude_deg")] if isinstance(carp, dict) else []
+    if not point or not all(isinstance(v, (int, float)) and math.isfinite(v) for v in point) or \
+            carp.get("status") != "ok":
+        raise damaged("its carp has no converged release point")
+    return run
+
+
+def _differences(earlier, now):
+    """What differs between two runs' identities, as text (empty if nothing does)."""
+    names = {"seed": "seed", "format": "format", "jsbchute_version": "jsbchute version"}
+    found = []
+    for key in IDENTITY:
+        if earlier[key] == now[key]:
+            continue
+        if key == "model_files":
+            files = earlier[key] if isinstance(earlier[key], dict) else {}
+            changed = sorted(name for name in files.keys() | now[key].keys() if files.get(name) != now[key].get(name))
+            found.append(f"model file{'s' if len(changed) > 1 else ''} {', '.join(changed)} differ{'' if len(changed) > 1 else 's'}")
+        elif key == "scenario_fingerprint":
+            found.append("the scenario's content differs")
+        else:
+            found.append(f"{names[key]} {earlier[key]!r} then, {now[key]!r} now")
+    return "; ".join(found)
+
+
+# -- the samples -----------------------------------------------------------------------------------------------
+
+
+def _sample_checks(table, where):
+    """Refuse a samples table whose sample numbers are missing, negative or repeated."""
+    samples = table["sample"]
+    if samples.null_count or table["status"].null_count:
+        raise InputError(f"{where} has rows without a sample number or a status; it is not a jsbchute run's: "
+                         "give another --output")
+    numbers_ = samples.to_numpy()
+    if len(numbers_) and numbers_.min() < 0:
+        raise InputError(f"{where} has negative sample numbers; it is not a jsbchute run's: give another --output")
+    unique, counts = np.unique(numbers_, return_counts=True)
+    if len(unique) < len(numbers_):
+        raise InputError(f"{where} holds sample {unique[counts > 1][0]} {counts.max()} times: not the samples of "
+                         "one jsbchute run; left as it is: give another --output")
+
+
+def _end_of_last_line(mapped, block=64 * 1024):
+    """The offset just after the last line break of a memory-mapped file (0 if it has none)."""
+    end = mapped.size()
+    while end > 0:
+        start = max(end - block, 0)
+        found = mapped.read_at(end - start, start).rfind(b"\n")
+        if found >= 0:
+            return start + found + 1
+        end = start
+    return 0
+
+
+class CsvSamples:
+    """``samples.csv``: a row appended per finished sample (see the module's description).
+
+    Parameters
+    ----------
+    directory : Path
+        The run's folder.
+    """
+
+    format = "csv"
+
+    def __init__(self, directory):
+        self.path = Path(directory) / SAMPLE_FILES["csv"]
+        self.complete_bytes = None
+
+    def exists(self):
+        """Whether the file holds anything.
+
+        Returns
+        -------
+        bool
+        """
+        return self.path.exists() and (not self.path.is_file() or self.path.stat().st_size > 0)
+
+    def read(self):
+        """The samples in the file, checked; a torn last row is left out (and noted for :meth:`repair`).
+
+        Returns
+        -------
+        pyarrow.Table
+            Columns of :data:`SAMPLE_SCHEMA`, in the file's order.
+
+        Raises
+        ------
+        InputError
+            If the file is not a sample file of this program, or is damaged other than in its last row.
+        """
+        if not self.path.exists():
+            self.complete_bytes = 0
+            return SAMPLE_SCHEMA.empty_table()
+        if not self.path.is_file():
+            raise InputError(f"{self.path} is not a file; give another --output")
+        try:
+            with pa.memory_map(str(self.path)) as mapped:
+                # Rows end in a line break: what follows the last one is a row cut by a kill or a full disk.
+                self.complete_bytes = _end_of_last_line(mapped)
+                mapped.seek(0)
+                return self._parse(mapped.read_buffer(self.complete_bytes))
+        except OSError as error:
+            raise InputError(f"cannot read {self.path}: {error.strerror or error}") from None
+
+    def _parse(self, data):
+        if not data.size:
+            return SAMPLE_SCHEMA.empty_table()
+        header = data.slice(0, min(data.size, 64 * 1024)).to_pybytes().split(b"\n", 1)[0].rstrip(b"\r")
+        columns = header.decode("utf-8", errors="replace").split(",")
+        if columns != list(SAMPLE_COLUMNS):
+            raise InputError(f"{self.path} is not a jsbchute sample file (columns {', '.join(columns[:4])}"
+                             f"{', ...' if len(columns) > 4 else ''}); left as it is: give another --output")
+        try:
+            table = pa_csv.read_csv(pa.BufferReader(data), convert_options=pa_csv.ConvertOptions(
+                column_types=SAMPLE_SCHEMA, strings_can_be_null=False))
+        except pa.ArrowInvalid as error:
+            raise InputError(f"{self.path} is damaged before its last row ({str(error).splitlines()[0]}); "
+                             "left as it is: give another --output") from None
+        _sample_checks(table, self.path)
+        return table
+
+    def repair(self):
+        """Cut the torn last row found by :meth:`read`, if there is one.
+
+        Returns
+        -------
+        bool
+            Whether a torn row was cut.
+        """
+        if not self.path.is_file() or self.path.stat().st_size == self.complete_bytes:
+            return False
+        os.truncate(self.path, self.complete_bytes)
+        return True
+
+    @contextmanager
+    def writer(self):
+        """A writer appending rows (with the header if the file is empty).
+
+        Yields
+        ------
+        callable
+            Takes a list of rows (dicts of :data:`SAMPLE_COLUMNS`) and writes them, flushed.
+        """
+        has_header = self.path.is_file() and self.path.stat().st_size > 0
+        try:
+            with RowWriter(self.path, SAMPLE_COLUMNS, digits=10, append=has_header) as rows:
+                def write(chunk):
+                    for row in chunk:
+                        rows.write(row)
+                yield write
+        except OSError as error:  # a full disk: in a write, or in the last flush as the file closes
+            raise _write_error(self.path, error) from None
+
+
+def _write_error(path, error):
+    return InputError(f"cannot write {path}: {error.strerror or error}; the samples finished before are kept: "
+                      "--resume runs the rest")
+
+
+class ParquetSamples:
+    """``samples.parquet/``: part files, each written whole or not at all (see the module's description).
+
+    Parameters
+    ----------
+    directory : Path
+        The run's folder.
+    """
+
+    format = "parquet"
+
+    def __init__(self, directory):
+        self.path = Path(directory) / SAMPLE_FILES["parquet"]
+
+    def _files(self):
+        """The parts and the leftover temporary files of a write cut short."""
+        if not self.path.exists():
+            return [], []
+        if not self.path.is_dir():
+            raise InputError(f"{self.path} is not a folder; give another --output")
+        names = sorted(p.name for p in self.path.iterdir())
+        parts = [n for n in names if n.startswith("part-") and n.endswith(".parquet")]
+        leftovers = [n for n in names if n.startswith(".part-") and n.endswith(".tmp")]
+        foreign = sorted(set(names) - set(parts) - set(leftovers))
+        if foreign:
+            raise InputError(f"{self.path} holds {foreign[0]}, not a part of a jsbchute run; left as it is: "
+                             "give another --output")
+        return parts, leftovers
+
+    def exists(self):
+        """Whether the folder holds any part.
+
+        Returns
+        -------
+        bool
+        """
+        return self.path.exists() and (not self.path.is_dir() or any(self.path.iterdir()))
+
+    def read(self):
+        """The samples of every part, checked.
+
+        Returns
+        -------
+        pyarrow.Table
+            Columns of :data:`SAMPLE_SCHEMA`, part by part.
+
+        Raises
+        ------
+        InputError
+            If a part is not a jsbchute sample file or cannot be read.
+        """
+        parts, _ = self._files()
+        for name in parts:
+            try:
+                schema = pq.read_schema(self.path / name)
+            except (OSError, pa.ArrowInvalid) as error:
+                raise InputError(f"{self.path / name} is damaged ({str(error).splitlines()[0]}); left as it is: "
+                                 "give another --output") from None
+            if not schema.equals(SAMPLE_SCHEMA):
+                raise InputError(f"{self.path / name} is not a jsbchute sample file (columns "
+                                 f"{', '.join(schema.names[:4])}{', ...' if len(schema.names) > 4 else ''}); "
+                                 "left as it is: give another --output")
+        if not parts:
+            return SAMPLE_SCHEMA.empty_table()
+        table = pa_dataset.dataset([str(self.path / n) for n in parts], schema=SAMPLE_SCHEMA,
+                                   format="parquet").to_table()
+        _sample_checks(table, self.path)
+        return table
+
+    def repair(self):
+        """Remove the temporary files of parts whose write was cut short.
+
+        Returns
+        -------
+        bool
+            Whether there were any.
+        """
+        _, leftovers = self._files()
+        for name in leftovers:
+            (self.path / name).unlink()
+        return bool(leftovers)
+
+    @contextmanager
+    def writer(self):
+        """A writer gathering rows into parts; what it holds is written when it closes, also on an error.
+
+        Yields
+        ------
+        callable
+            Takes a list of rows (dicts of :data:`SAMPLE_COLUMNS`).
+        """
+        try:
+            self.path.mkdir(exist_ok=True)
+        except OSError as error:
+            raise _write_error(self.path, error) from None
+        pending = []
+        last_part = time.monotonic()
+
+        def flush():
+            nonlocal last_part
+            if pending:
+                self._write_part(pending)
+                pending.clear()
+            last_part = time.monotonic()
+
+        def write(chunk):
+            pending.extend(chunk)
+            if len(pending) >= PARQUET_PART_ROWS or time.monotonic() - last_part >= PARQUET_PART_SECONDS:
+                flush()
+
+        try:
+            yield write
+        finally:
+            flush()
+
+    def _write_part(self, rows):
+        table = pa.Table.from_pylist(rows, schema=SAMPLE_SCHEMA)
+        name = f"part-{min(row['sample'] for row in rows):010d}.parquet"
+        temporary = self.path / f".{name}.tmp"
+        try:
+            pq.write_table(table, temporary)
+            with open(temporary, "rb") as handle:
+                os.fsync(handle.fileno())
+            os.replace(temporary, self.path / name)
+            directory = os.open(self.path, os.O_RDONLY)
+            try:
+                os.fsync(directory)
+            finally:
+                os.close(directory)
+        except OSError as error:
+            with contextlib.suppress(OSError):
+                temporary.unlink()
+            raise _write_error(self.path, error) from None
+
+
+def sample_store(directory, output_format="csv"):
+    """The sample file(s) of a run's folder in a format.
+
+    Parameters
+    ----------
+    directory : str or Path
+        The folder.
+    output_format : {"csv", "parquet"}
+        The format.
+
+    Returns
+    -------
+    CsvSamples or ParquetSamples
+    """
+    if output_format not in FORMATS:
+        raise InputError(f"format = {output_format!r} is unknown; accepted: {', '.join(FORMATS)}")
+    return (CsvSamples if output_format == "csv" else ParquetSamples)(Path(directory))
+
+
+def finished_samples(directory, samples, output_format="csv"):
+    """The samples 0 to ``samples`` - 1 in a run's folder, sorted by sample number.
+
+    Parameters
+    ----------
+    directory : str or Path
+        The folder.
+    samples : int
+        How many samples the run has (a folder may hold more, from a longer run).
+    output_format : {"csv", "parquet"}
+        The samples' format.
+
+    Returns
+    -------
+    pyarrow.Table
+        Columns of :data:`SAMPLE_SCHEMA`.
+    """
+    import pyarrow.compute as pc
+
+    table = sample_store(directory, output_format).read()
+    table = table.filter(pc.less(table["sample"], samples))
+    return table.sort_by("sample")
+
+
+# -- the run ---------------------------------------------------------------------------------------------------
+
+
 def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False, workers=None, progress=True,
-                   executor="dask"):
-    """Fly the sampled drops of a scenario from its CARP, appending each to ``samples.csv``.
+                   executor="dask", output_format="csv"):
+    """Fly the sampled drops of a scenario from its CARP, keeping each as it finishes.
 
     Parameters
     ----------
     scenario : jsbchute.mission.scenario.Scenario
         The mission.
     samples : int
-        Number of drops.
+        Number of drops, 1 to 10,000,000.
     seed : int
-        Seed of the sampled inputs.
+        Seed of the sampled inputs, 0 to 2^32 - 1.
     output : str or Path
-        Folder of ``samples.csv`` and ``run.json`` (the seed and the CARP, for ``resume``).
+        The run's folder (see the module's description).
     scheduler : str, optional
         Address of a Dask scheduler; default an embedded local cluster.
     resume : bool
-        Run only the samples missing from ``output`` (with the CARP found before).
+        Run only the samples missing from ``output``, with the CARP found before;
+        refused if the folder is of another run.
     workers : int, optional
-        Workers of the embedded cluster; default one per core.
+        Workers of the embedded cluster, 1 to 4 per core; default one per core.
     progress : bool
         Show a progress bar.
     executor : {"dask", "loop"}
         ``"loop"`` runs the same chunks in this process without Dask (the benchmark's baseline).
+    output_format : {"csv", "parquet"}
+        How the samples are kept.
 
     Returns
     -------
@@ -124,47 +816,65 @@ def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False
     Raises
     ------
     InputError
-        For a bad count, an output that holds samples without ``resume``, a
-        resume with another seed, a CARP that does not converge, or a scheduler
-        that cannot be reached.
+        For a bad count, seed, format or scheduler address; an output that is in
+        use, holds samples without ``resume``, or is of another run or damaged
+        with it; a CARP that does not converge; a scheduler that cannot be
+        reached; a write that fails or a cluster that loses the work (the
+        samples finished are kept).
     """
-    if isinstance(samples, bool) or not isinstance(samples, int):
-        raise InputError(f"samples = {samples!r}: give a whole number of samples")
-    COUNT_LIMIT.check_number("samples", samples)
-    if workers is not None:
-        COUNT_LIMIT.check_number("workers", workers)
-    directory = prepare_output(output)
-    # Reach the cluster first: an unreachable scheduler fails before any drop runs.
-    with nullcontext() if executor == "loop" else _dask_client(scheduler, workers) as client:
-        return _montecarlo(scenario, samples, seed, directory, resume, progress, client)
+    samples, seed, workers = check_run_inputs(samples, seed, workers, scheduler, output_format)
+    directory = output_folder(output)
+    store = sample_store(directory, output_format)
+    with folder_lock(directory):
+        identity = {"scenario_fingerprint": fingerprint(scenario), "model_files": model_files(scenario.model),
+                    "seed": seed, "format": store.format, "jsbchute_version": package_version()}
+        finished, carp = _prepare(scenario, directory, store, identity, resume)
+        missing = [i for i in range(samples) if i not in finished]
+        # Reach the cluster before any drop: an unreachable scheduler fails first.
+        in_process = executor == "loop" or not missing
+        with nullcontext() if in_process else _dask_client(scheduler, workers) as client:
+            if carp is None:
+                carp = find_carp(scenario)
+                if carp["status"] != "ok":
+                    raise InputError(f"the computed air release point {carp['status']}")
+            run_path = write_json_atomic(directory / RUN_FILE, {**identity, "scenario": scenario.path,
+                                                                "samples": samples, "carp": carp})
+            with store.writer() as write:
+                _run(scenario, carp, seed, missing, finished, write, progress, client, store.path)
+        result = dispersion(finished_samples(directory, samples, store.format))
+    return {"samples": store.path, "run": run_path}, carp, result
 
 
-def _montecarlo(scenario, samples, seed, directory, resume, progress, client):
-    paths = {"samples": directory / "samples.csv", "run": directory / "run.json"}
-    done = read_samples(paths["samples"])
-    if done and not resume:
-        raise InputError(f"{paths['samples']} already holds {len(done)} samples; give --resume to add the "
-                         "missing ones, or another --output")
-    if resume and paths["run"].is_file():
-        earlier = json.loads(paths["run"].read_text())
-        if earlier.get("seed") != seed:
-            raise InputError(f"--resume with --seed {seed}, but {paths['run']} was run with seed "
-                             f"{earlier.get('seed')}; use the same seed")
-        carp = earlier["carp"]
-    else:
-        carp = find_carp(scenario)
-        if carp["status"] != "ok":
-            raise InputError(f"the computed air release point {carp['status']}")
-    write_json(paths["run"], {"scenario": scenario.path, "seed": seed, "carp": carp})
-    finished = {int(row["sample"]) for row in done}
-    missing = [i for i in range(samples) if i not in finished]
-    with RowWriter(paths["samples"], SAMPLE_COLUMNS, digits=10, append=bool(done)) as writer:
-        _run(scenario, carp, seed, missing, writer, progress, client)
-    return paths, carp, dispersion(finished_samples(paths["samples"], samples))
+def _prepare(scenario, directory, store, identity, resume):
+    """Check the folder for this run; the sample numbers it already holds and the CARP to reuse (or None)."""
+    held = [s for s in (sample_store(directory, f) for f in FORMATS) if s.exists()]
+    run_path = directory / RUN_FILE
+    if held and not resume:
+        raise InputError(f"{directory} already holds the samples of a run ({held[0].path.name}); give --resume "
+                         "to run the missing ones, or another --output")
+    if not resume:
+        return set(), None
+    if not run_path.exists():
+        if held:
+            raise InputError(f"{directory} holds samples but no {RUN_FILE}: they cannot be checked to be of this "
+                             "run; give another --output")
+        return set(), None
+    earlier = read_run(run_path)
+    differences = _differences(earlier, identity)
+    if differences:
+        raise InputError(f"--resume refused, the folder is left as it is: {run_path} is of another run: "
+                         f"{differences}; resume with the same inputs, or give another --output")
+    if any(s.format != store.format for s in held):
+        raise InputError(f"--resume refused: {directory} holds samples in another format than "
+                         f"{store.format}; the folder is left as it is")
+    finished = set(store.read()["sample"].to_pylist())
+    store.repair()
+    return finished, earlier["carp"]
 
 
-def _run(scenario, carp, seed, missing, writer, progress, client):
-    """Run the missing samples in chunks, on ``client`` (or in this process without one)."""
+def _run(scenario, carp, seed, missing, finished, write, progress, client, where):
+    """Run the missing samples in chunks, on ``client`` (or in this process without one); ``finished``
+    (the sample numbers written) grows as they are."""
     from tqdm import tqdm
 
     bar = tqdm(total=len(missing), desc="samples", unit="drop", disable=not progress)
@@ -172,13 +882,15 @@ def _run(scenario, carp, seed, missing, writer, progress, client):
 
     def take(rows):
         nonlocal failures
-        for row in rows:
-            writer.write(row)
-            failures += row["status"] != "ok"
+        # A sample already written is never written again.
+        rows = [row for row in rows if row["sample"] not in finished]
+        write(rows)
+        finished.update(row["sample"] for row in rows)
+        failures += sum(row["status"] != "ok" for row in rows)
         bar.update(len(rows))
         bar.set_postfix(failures=failures)
 
-    chunks = _chunks(missing, CHUNK_SAMPLES)
+    chunks = [missing[i:i + CHUNK_SAMPLES] for i in range(0, len(missing), CHUNK_SAMPLES)]
     try:
         if client is None:
             for chunk in chunks:
@@ -188,7 +900,15 @@ def _run(scenario, carp, seed, missing, writer, progress, client):
 
         futures = client.map(run_samples, [scenario] * len(chunks), [carp] * len(chunks),
                              [seed] * len(chunks), chunks, pure=False)
-        for future in as_completed(futures):
-            take(future.result())
+        try:
+            for future in as_completed(futures):
+                try:
+                    rows = future.result()
+                except (Exception, asyncio.CancelledError) as error:  # noqa: BLE001 - a lost cluster, one line
+                    raise InputError(f"the Dask cluster failed ({type(error).__name__}: {error}); the samples "
+                                     f"finished are kept in {where}: --resume runs the rest") from None
+                take(rows)
+        finally:
+            client.cancel(futures)
     finally:
         bar.close()

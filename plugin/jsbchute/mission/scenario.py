@@ -37,7 +37,9 @@ Example
     porosity = { distribution = "uniform", low = 0.045, high = 0.055 }      # replaces c
 """
 
+import hashlib
 import itertools
+import json
 import math
 import sys
 from dataclasses import dataclass, field
@@ -72,7 +74,10 @@ DISTRIBUTIONS = {"normal": ("mean", "sd"), "uniform": ("low", "high"), "triangul
 #: The accepted range of each number of a scenario, by key (a wind profile's
 #: points take those of the constant wind's keys).
 LIMITS = {
-    "drop_zone.latitude_deg": Limit(-89.0, 89.0, "deg"),
+    # JSBSim's drops of this project's models fail beyond about 81.5 deg: in the vertical
+    # still-air descent there, systems/parachute-reactions.xml takes the square root of
+    # 1 - sin^2(gamma) < 0 (rounding) and the state turns NaN (measured on both examples).
+    "drop_zone.latitude_deg": Limit(-80.0, 80.0, "deg"),
     "drop_zone.longitude_deg": Limit(-180.0, 180.0, "deg"),
     "drop_zone.elevation_ft": Limit(-1000.0, 20000.0, "ft"),
     "aircraft.altitude_ft": Limit(-1000.0, 60000.0, "ft"),
@@ -86,8 +91,21 @@ LIMITS = {
 }
 #: Any finite number: a profile point's altitude, a distribution's parameters.
 FINITE = Limit(-np.inf, np.inf, low_inclusive=False, high_inclusive=False)
-#: The range every sample of an uncertain C_D or porosity must stay in.
-SAMPLED_LIMITS = {"cd": Limit(0.05, 3.0), "porosity": Limit(0.0, MAX_POROSITY)}
+#: The range every sample of an uncertain input must stay in (a normal distribution
+#: reaches 6 sd out, see :meth:`Distribution.bounds`), in the input's units. The
+#: additions to the scenario's own values stay within what changes the same drop:
+#: a wind speed change of at most 100 kt (the wind itself is limited to 200 kt), a
+#: turn of the wind of at most a full circle, a release at most a minute early or
+#: late (2 nmi at 130 kt), a deployment at most 10 min late (the longest delay the
+#: scenario accepts); C_D and the porosity are replaced and stay physical.
+SAMPLED_LIMITS = {
+    "wind_speed_kt": Limit(-100.0, 100.0, "kt"),
+    "wind_direction_deg": Limit(-360.0, 360.0, "deg"),
+    "release_time_s": Limit(-60.0, 60.0, "s"),
+    "deploy_delay_s": Limit(-600.0, 600.0, "s"),
+    "cd": Limit(0.05, 3.0),
+    "porosity": Limit(0.0, MAX_POROSITY),
+}
 #: The spread of a normal distribution.
 SD_LIMIT = Limit(0.0, np.inf, low_inclusive=False)
 #: The least height of the release above the drop zone [ft].
@@ -310,13 +328,29 @@ def _wind(table, dz_elevation_ft):
     return WindProfile.from_speed_and_direction((dz_elevation_ft,), (speed,), (direction,))
 
 
+def _decoded(path, data):
+    """The text of a scenario file: UTF-8, as TOML requires (a UTF-8 byte-order mark is let through)."""
+    for mark, name in ((b"\xff\xfe", "UTF-16 (little-endian)"), (b"\xfe\xff", "UTF-16 (big-endian)")):
+        if data.startswith(mark):
+            raise InputError(f"scenario {path} is {name}; TOML files must be UTF-8: save it as UTF-8")
+    if b"\x00" in data:
+        raise InputError(f"scenario {path} holds NUL bytes (UTF-16 without a byte-order mark?); TOML files "
+                         "must be UTF-8: save it as UTF-8")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as error:
+        line = data.count(b"\n", 0, error.start) + 1
+        raise InputError(f"scenario {path} is not UTF-8: byte 0x{data[error.start]:02x} on line {line} (Latin-1 "
+                         "or Windows-1252?); TOML files must be UTF-8: save it as UTF-8") from None
+
+
 def load_scenario(path):
     """Read and check a scenario file.
 
     Parameters
     ----------
     path : str or Path
-        The TOML file.
+        The TOML file, in UTF-8.
 
     Returns
     -------
@@ -325,16 +359,18 @@ def load_scenario(path):
     Raises
     ------
     InputError
-        If the file cannot be read, is not TOML, or holds a bad scenario.
+        If the file cannot be read, is not UTF-8 or not TOML, or holds a bad scenario.
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        data = path.read_bytes()
     except OSError as error:
         raise InputError(f"cannot read scenario {path}: {error.strerror}") from None
+    try:
+        table = tomllib.loads(_decoded(path, data))
     except tomllib.TOMLDecodeError as error:
         raise InputError(f"scenario {path} is not valid TOML: {error}") from None
-    return parse_scenario(data, str(path))
+    return parse_scenario(table, str(path))
 
 
 def parse_scenario(data, path="<scenario>"):
@@ -402,6 +438,12 @@ def parse_scenario(data, path="<scenario>"):
             if limit.violated([low, high]).any():
                 raise InputError(f"uncertainties.{key} reaches {low:g} to {high:g}, outside the accepted "
                                  f"{limit.describe()}; narrow it")
+    if "deploy_delay_s" in uncertainties and delay is not None:
+        latest = delay + uncertainties["deploy_delay_s"].bounds()[1]
+        delay_limit = LIMITS["deployment.delay_s"]
+        if delay_limit.violated(latest):
+            raise InputError(f"deployment.delay_s plus uncertainties.deploy_delay_s reaches {latest:g} s, outside "
+                             f"the accepted {delay_limit.describe()}; narrow it")
     return Scenario(
         path=path,
         dz_latitude_deg=_checked("drop_zone.latitude_deg", dz["latitude_deg"]),
@@ -418,3 +460,29 @@ def parse_scenario(data, path="<scenario>"):
         uncertainties=uncertainties,
         knot_fps=knots_to_fps(1.0),
     )
+
+
+def fingerprint(scenario):
+    """A fingerprint of a scenario's content: what the drops fly, not how the file is written.
+
+    It is taken of the parsed, checked scenario (every value, in the units the
+    drops use, written exactly), so that comments, layout, the order of keys or
+    the file's name change nothing, and any change of a value changes it.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The mission.
+
+    Returns
+    -------
+    str
+        ``sha256:`` and the hexadecimal digest.
+    """
+    content = {name: getattr(scenario, name) for name in scenario.__dataclass_fields__ if name != "path"}
+    content["wind"] = vars(scenario.wind)
+    content["uncertainties"] = {key: [d.kind, list(d.parameters)]
+                                for key, d in sorted(scenario.uncertainties.items())}
+    # json writes floats as their shortest exact repr: equal values give equal text.
+    text = json.dumps(content, sort_keys=True, allow_nan=False)
+    return "sha256:" + hashlib.sha256(text.encode()).hexdigest()
