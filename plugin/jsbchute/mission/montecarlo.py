@@ -35,6 +35,7 @@ its inputs, or whose samples are not this program's, and leaves it as it is.
 
 import asyncio
 import contextlib
+import csv
 import json
 import math
 import numbers
@@ -545,8 +546,8 @@ class CsvSamples:
     def _parse(self, data):
         if not data.size:
             return SAMPLE_SCHEMA.empty_table()
-        header = data.slice(0, min(data.size, 64 * 1024)).to_pybytes().split(b"\n", 1)[0].rstrip(b"\r")
-        columns = header.decode("utf-8", errors="replace").split(",")
+        header = data.slice(0, min(data.size, 64 * 1024)).to_pybytes().split(b"\n", 1)[0]
+        columns = next(csv.reader([header.decode("utf-8", errors="replace")]), [])
         if columns != list(SAMPLE_COLUMNS):
             raise InputError(f"{self.path} is not a jsbchute sample file (columns {', '.join(columns[:4])}"
                              f"{', ...' if len(columns) > 4 else ''}); left as it is: give another --output")
