@@ -1,6 +1,6 @@
-"""Benchmark: Monte Carlo drops on Dask against a plain loop.
+"""Benchmark: Monte Carlo drops on Dask against a plain loop; reading a run's samples back.
 
-Run with ``python benchmarks/bench_montecarlo.py [--samples 1000] [--rounds 5]``.
+Run with ``python benchmarks/bench_montecarlo.py [--samples 1000] [--rounds 5] [--format parquet]``.
 Samples of ``examples/g12-a22-carp.toml`` run in rounds; in each round the same
 samples run as a plain loop over the chunks without Dask, on a Dask cluster of
 one worker, and on one of a worker per core, in an order that rotates from round
@@ -10,33 +10,80 @@ cluster shares the machine with another run; start-up is reported apart. Printed
 the median over rounds of the time per sample, the parallel efficiency
 T(1 worker) / (n T(n workers)) and the Dask layer's overhead T(1 worker) /
 T(loop) - 1, both from the medians; and whether every run gave the same rows.
+
+With ``--read-back N`` it measures instead what a ``--resume`` reads first: a folder
+of N samples (made-up values, the real files: ``samples.csv`` written row by row,
+``samples.parquet/`` in parts of 1,000) read back and checked, in rounds
+alternating the formats; printed: the median time per round and per sample, and
+the Arrow memory pool's peak so far in the process (reads only, no other Arrow work).
 """
 
 import argparse
-import csv
 import os
 import statistics
 import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
+import pyarrow as pa
 from dask.distributed import LocalCluster
-from jsbchute.mission.montecarlo import run_montecarlo
+from jsbchute.mission.carp import SAMPLE_COLUMNS
+from jsbchute.mission.montecarlo import CHUNK_SAMPLES, FORMATS, finished_samples, run_montecarlo, sample_store
 from jsbchute.mission.scenario import load_scenario
 
 SCENARIO = Path(__file__).resolve().parents[1] / "examples" / "g12-a22-carp.toml"
 
 
-def rows(path):
-    with open(path, newline="") as handle:
-        return sorted(csv.DictReader(handle), key=lambda r: int(r["sample"]))
+def made_up_rows(count, seed=0):
+    """Rows of samples with random values, as a run writes them."""
+    rng = np.random.default_rng(seed)
+    values = rng.normal(size=(count, len(SAMPLE_COLUMNS)))
+    for i in range(count):
+        row = dict(zip(SAMPLE_COLUMNS, values[i].tolist()))
+        row.update(sample=i, status="ok", turbulence_seed=int(rng.integers(1, 2**31 - 1)))
+        yield row
+
+
+def read_back(count, rounds):
+    with tempfile.TemporaryDirectory() as scratch:
+        for output_format in FORMATS:
+            (Path(scratch) / output_format).mkdir()
+            with sample_store(Path(scratch) / output_format, output_format).writer() as write:
+                chunk = []
+                for row in made_up_rows(count):
+                    chunk.append(row)
+                    if len(chunk) == CHUNK_SAMPLES:
+                        write(chunk)
+                        chunk = []
+                write(chunk)
+        times = {f: [] for f in FORMATS}
+        peaks = {}
+        for round_number in range(rounds):
+            for output_format in FORMATS if round_number % 2 == 0 else FORMATS[::-1]:
+                pool = pa.default_memory_pool()
+                began = time.perf_counter()
+                table = sample_store(Path(scratch) / output_format, output_format).read()
+                times[output_format].append(time.perf_counter() - began)
+                assert table.num_rows == count
+                peaks[output_format] = max(peaks.get(output_format, 0), pool.max_memory())
+                del table
+        for output_format in FORMATS:
+            median = statistics.median(times[output_format])
+            print(f"{output_format:<8} {count:,} samples read back in {median:.2f} s (median of {rounds}), "
+                  f"{1e6 * median / count:.2f} us per sample; Arrow pool peak so far in the process {peaks[output_format] / 2**20:.0f} MiB")
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=1000, help="samples in all (split over the rounds)")
     parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--format", choices=FORMATS, default="csv", help="how the runs keep their samples")
+    parser.add_argument("--read-back", type=int, metavar="N", help="measure reading N samples back instead")
     args = parser.parse_args()
+    if args.read_back:
+        read_back(args.read_back, args.rounds)
+        return
     scenario = load_scenario(SCENARIO)
     cores = os.cpu_count()
     per_round = args.samples // args.rounds
@@ -51,23 +98,22 @@ def main():
             for mode in order:
                 output = Path(scratch) / f"{round_number}-{mode.replace(' ', '').replace(',', '')}"
                 cluster = None
-                options = {"executor": "loop"}
+                options = {"executor": "loop", "output_format": args.format}
                 if mode != "loop":
                     began = time.perf_counter()
                     cluster = LocalCluster(n_workers=1 if "1 worker" in mode else cores, threads_per_worker=1,
                                            dashboard_address=None)
                     startups.append(time.perf_counter() - began)
-                    options = {"scheduler": cluster.scheduler_address}
+                    options = {"scheduler": cluster.scheduler_address, "output_format": args.format}
                 try:
                     began = time.perf_counter()
                     # Seed per round: every round flies new samples, every mode the same ones.
-                    paths, _, _ = run_montecarlo(scenario, per_round, round_number, output, progress=False,
-                                                 **options)
+                    run_montecarlo(scenario, per_round, round_number, output, progress=False, **options)
                     per_sample[mode].append((time.perf_counter() - began) / per_round)
                 finally:
                     if cluster is not None:
                         cluster.close()
-                results[mode] = rows(paths["samples"])
+                results[mode] = finished_samples(output, per_round, args.format).to_pylist()
             identical &= all(r == results["loop"] for r in results.values())
     startup = statistics.median(startups)
     medians = {mode: statistics.median(values) for mode, values in per_sample.items()}

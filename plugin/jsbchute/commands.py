@@ -451,11 +451,15 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
         impacts = impact_arrays(finished_samples(directory, samples, output_format))
         outlines = ellipse_outlines(result)
         name = Path(scenario.path).name
-        if result["ok"] >= MIN_IMPACTS:
-            figure = plot_dispersion(impacts, result, outlines, f"{name}: {result['ok']} drops")
-            paths["plot"] = save_figure(figure, directory / "dispersion.png")
         target = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)
-        paths["kml"] = write_kml(directory / "impacts.kml", name, target,
-                                 (carp_found["release_latitude_deg"], carp_found["release_longitude_deg"]), impacts,
-                                 outline_positions(outlines, *target))
+        try:
+            if result["ok"] >= MIN_IMPACTS:
+                figure = plot_dispersion(impacts, result, outlines, f"{name}: {result['ok']} drops")
+                paths["plot"] = save_figure(figure, directory / "dispersion.png")
+            paths["kml"] = write_kml(directory / "impacts.kml", name, target,
+                                     (carp_found["release_latitude_deg"], carp_found["release_longitude_deg"]),
+                                     impacts, outline_positions(outlines, *target))
+        except OSError as error:  # a full disk after the samples: they and summary.json are kept
+            raise InputError(f"cannot write the plot or the KML to {directory}: {error.strerror or error}; the "
+                             "samples and summary.json are written") from None
     return carp_found, result, paths
