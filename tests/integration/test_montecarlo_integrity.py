@@ -276,6 +276,8 @@ def test_output_that_is_a_file(tmp_path, capsys):
     path.write_text("")
     assert main(["montecarlo", str(G12), "--samples", "2", "--output", str(path)]) == 2
     assert _one_line_error(capsys) == f"jsbchute montecarlo: error: output {path} is a file; give a folder"
+    assert main(["montecarlo", str(G12), "--samples", "2", "--output", ""]) == 2
+    assert _one_line_error(capsys) == "jsbchute montecarlo: error: output folder is empty; give a folder name"
 
 
 WRITE_WITH_A_SIZE_LIMIT = """

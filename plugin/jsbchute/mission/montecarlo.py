@@ -167,6 +167,8 @@ def output_folder(output):
     InputError
         If it is a file, or cannot be created or written.
     """
+    if not str(output).strip():
+        raise InputError("output folder is empty; give a folder name")
     output = Path(output)
     if output.exists() and not output.is_dir():
         raise InputError(f"output {output} is a file; give a folder")
