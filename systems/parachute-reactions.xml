@@ -17,8 +17,11 @@
     share of the acceleration across the path, m_air M_b g cos(gamma) / (M_b + m_air).
 -->
 <external_reactions>
+  <property value="0">external_reactions/parachute-drag/magnitude-lbs</property>
+  <property value="0">external_reactions/parachute-mass/magnitude-lbs</property>
+  <property value="0">external_reactions/parachute-normal/magnitude-lbs</property>
   <force name="parachute-drag" frame="WIND">
-    <function>
+    <function copyto="external_reactions/parachute-drag/magnitude-lbs">
       <product>
         <property>aero/qbar-psf</property>
         <property>parachute/drag-area-ft2</property>
@@ -28,7 +31,7 @@
     <direction><x>-1</x><y>0</y><z>0</z></direction>
   </force>
   <force name="parachute-mass" frame="WIND">
-    <function>
+    <function copyto="external_reactions/parachute-mass/magnitude-lbs">
       <sum>
         <product>
           <property>parachute/air-mass-rate-slugs_sec</property>
@@ -73,7 +76,7 @@
     <direction><x>-1</x><y>0</y><z>0</z></direction>
   </force>
   <force name="parachute-normal" frame="LOCAL">
-    <function>
+    <function copyto="external_reactions/parachute-normal/magnitude-lbs">
       <quotient>
         <product>
           <property>parachute/air-mass-slugs</property>

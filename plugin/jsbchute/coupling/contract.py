@@ -22,7 +22,17 @@ AIRCRAFT_DISTANCE = "parachute/aircraft-distance-ft"
 DRAG_AREA = "parachute/drag-area-ft2"
 AIR_MASS = "parachute/air-mass-slugs"
 AIR_MASS_RATE = "parachute/air-mass-rate-slugs_sec"
+#: The parachute's external forces, in the order of systems/parachute-reactions.xml
+#: (JSBSim sums them in that order). Drag and mass act in JSBSim's WIND frame with
+#: the fixed direction (-1, 0, 0); the normal force in the LOCAL frame with the
+#: direction (x, y, z) that jsbchute writes.
+DRAG_FORCE = "external_reactions/parachute-drag"
+MASS_FORCE = "external_reactions/parachute-mass"
 NORMAL_FORCE = "external_reactions/parachute-normal"
+#: Under each force: its magnitude as JSBSim last evaluated it [lb] (the function's
+#: ``copyto``; JSBSim itself publishes no per-force value).
+MAGNITUDE = "magnitude-lbs"
+
 
 def read_canopy(fdm, source):
     """The canopy figures a parachute system declares, by :data:`CANOPY_PROPERTIES` key.
@@ -45,7 +55,8 @@ def read_canopy(fdm, source):
         When the model lacks a property of the contract.
     """
     missing = [name for name in CANOPY_PROPERTIES.values() if not fdm.get_property_manager().hasNode(name)]
-    for name in (DEPLOY_COMMAND, AIRCRAFT_DISTANCE, DRAG_AREA, AIR_MASS, AIR_MASS_RATE, NORMAL_FORCE + "/x"):
+    forces = [f"{force}/{MAGNITUDE}" for force in (DRAG_FORCE, MASS_FORCE, NORMAL_FORCE)]
+    for name in (DEPLOY_COMMAND, AIRCRAFT_DISTANCE, DRAG_AREA, AIR_MASS, AIR_MASS_RATE, NORMAL_FORCE + "/x", *forces):
         if not fdm.get_property_manager().hasNode(name):
             missing.append(name)
     if missing:

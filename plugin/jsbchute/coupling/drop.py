@@ -3,13 +3,19 @@ snatch, inflation and descent, with the opening model's forces injected.
 
 Phases
 ------
+A drop is one step loop (:meth:`_Simulation._step_through`) run through a table
+of phases (:data:`PHASES`); each entry says what happens before and after a step,
+how often a history row is kept, when the phase ends and what comes next.
+
 ``freefall``: from release until a run-script event sets ``parachute/deploy-cmd``.
 ``deploying``: the deployment bag is taken to stay with the air, so the lines pay
 out at the air-relative speed; snatch comes when the air-relative distance since
 the command reaches the line length ``parachute/line-length-ft``.
 ``inflating``: from snatch for the filling time t_f, which the opening model
 (:func:`jsbchute.opening.solve_opening`) gives at the snatch conditions that
-JSBSim reports: sigma, air-relative speed, flight-path angle.
+JSBSim reports: sigma, air-relative speed, flight-path angle. The drag area and
+the air masses follow the model's inflation schedule
+(:meth:`jsbchute.opening.get_model` ``(solver).schedule``).
 ``descending``: the full canopy's drag until ground contact (``landed``).
 
 The force on the system during inflation
@@ -44,12 +50,22 @@ JSBSim evaluates these forces itself, as functions in
 ``systems/parachute-reactions.xml``, from its state within each step. JSBSim
 integrates first and then evaluates the forces at the new state, so jsbchute
 writes, before each step, the schedule of the coming state: the drag area
-(C_D S)_max T, the air mass m_i + m_a of eqns 8 and 9 and its rate at
+(C_D S)(T), the air mass m_i + m_a of eqns 8 and 9 and its rate at
 T = (t + dt - t_snatch) / t_f, and the direction of ``parachute-normal``.
 
-The force on the payload, the riser tension, is F = |m_s (a - g) - F_b|
-= |(m_s / M_b) E - (m_p / M_b) F_b|, from the forces JSBSim applied; with gravity
-off and no payload drag this is eqn 1's -m_s dv/dt. With m_air = 0
+The force on the payload
+------------------------
+The riser tension F is what accelerates the canopy side (m_p) along with the
+rest: m_p a = E + m_p g - F, with M_b (a - g) = F_b + E + X, X the model's other
+external reactions (a tow force, a rocket motor), which act, like its
+aerodynamics, on the payload. Hence
+
+    F = (m_s / M_b) E - (m_p / M_b) (F_b + X),
+
+from the forces JSBSim applied in the last step: E from the parachute's own
+three forces (:meth:`_Simulation._parachute_force`), X = (all external
+reactions) - E. With no canopy mass (m_p = 0) F is the parachute's force E alone;
+with gravity off and no payload drag it is eqn 1's -m_s dv/dt. With m_air = 0
 the equations are those of a point mass with drag, and with g = 0 and a
 horizontal path they are eqn 1 itself. After t_f the air masses are taken as
 settled (their rate is zero and, as in the paper, the model of the opening
@@ -60,22 +76,28 @@ import enum
 import math
 import os
 import tempfile
+import warnings
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from types import SimpleNamespace
 
 import jsbsim
 import numpy as np
 
-from ..errors import DropError, InputError
-from ..opening.closed import solve_opening
+from ..errors import DropError, InputError, Limit
+from ..opening import get_model, solve_opening
 from ..physics.atmosphere import STANDARD_GRAVITY
-from ..physics.canopy import Canopy, apparent_mass, apparent_mass_slope, included_mass, included_mass_slope
+from ..physics.canopy import Canopy
 from .contract import (
     AIR_MASS,
     AIR_MASS_RATE,
     AIRCRAFT_DISTANCE,
     DEPLOY_COMMAND,
     DRAG_AREA,
+    DRAG_FORCE,
+    MAGNITUDE,
+    MASS_FORCE,
     NORMAL_FORCE,
     read_canopy,
 )
@@ -96,6 +118,13 @@ WIND_UPDATE_EVERY = 12
 INFLATION_SUBSTEPS = 16
 FINE_STEPS_UNTIL_T = 0.02
 
+#: Releases that :meth:`Drop.from_options` accepts: at least this high above the
+#: ground [ft], at most this high [ft], and these speeds and deployment delays.
+MIN_RELEASE_HEIGHT_FT = 50.0
+MAX_RELEASE_ALTITUDE_FT = 100000.0
+VELOCITY_LIMIT = Limit(1.0, 2000.0, "ft/s")
+DEPLOY_DELAY_LIMIT = Limit(0.0, 600.0, "s")
+
 
 class Status(str, enum.Enum):
     """How a drop ended; the values are the summary's ``status`` strings."""
@@ -114,7 +143,12 @@ class Status(str, enum.Enum):
 
     @property
     def is_result(self):
-        """True for the ends that are results (landed, inflated, or cannot fill), not failures."""
+        """True for the ends that are results (landed, inflated, or cannot fill), not failures.
+
+        Returns
+        -------
+        bool
+        """
         return self in (Status.OK, Status.DOES_NOT_FILL, Status.INFLATED)
 
 
@@ -122,7 +156,9 @@ class Status(str, enum.Enum):
 class DropSummary:
     """What a drop did, in the units of the names; None where it did not happen.
 
-    :meth:`to_dict` gives the summary JSON's keys and values.
+    :meth:`to_dict` gives the summary JSON's keys and values. Times are in [s]
+    from the start of the run script, positions in [deg] and [ft] (north and east
+    of the release point), speeds in [ft/s], forces and weights in [lb].
     """
 
     status: Status
@@ -156,7 +192,13 @@ class DropSummary:
     detail: str | None = field(default=None, repr=False)
 
     def to_dict(self):
-        """The summary as the JSON object's keys and plain values."""
+        """The summary as the JSON object's keys and plain values.
+
+        Returns
+        -------
+        dict
+            Every field but ``detail``, ``status`` as its string.
+        """
         values = asdict(self)
         values["status"] = self.status.value
         del values["detail"]
@@ -165,29 +207,28 @@ class DropSummary:
 
 @dataclass
 class DropResult:
-    """A finished (or stopped) drop: its summary and its time history."""
+    """A finished (or stopped) drop: its summary and its time history.
+
+    Parameters
+    ----------
+    summary : DropSummary
+        What the drop did.
+    history : dict of numpy.ndarray
+        One array per :data:`HISTORY_COLUMNS` name, in the units of the names.
+    """
 
     summary: DropSummary
     history: dict = field(repr=False)
 
     @property
     def status(self):
-        """The drop's :class:`Status`."""
+        """The drop's :class:`Status`.
+
+        Returns
+        -------
+        Status
+        """
         return self.summary.status
-
-
-class _Recorder:
-    """Time-history rows, stored as lists and turned into arrays at the end."""
-
-    def __init__(self):
-        self.rows = {name: [] for name in HISTORY_COLUMNS}
-
-    def add(self, **values):
-        for name in HISTORY_COLUMNS:
-            self.rows[name].append(values[name])
-
-    def arrays(self):
-        return {name: np.asarray(values) for name, values in self.rows.items()}
 
 
 class Drop:
@@ -200,20 +241,25 @@ class Drop:
         system); relative paths are taken from the current directory, then
         from the JSBSim root.
     solver : {"closed", "numerical"}
-        Opening model giving t_f at snatch: ``closed`` (default), the paper's
-        closed form; ``numerical``, eqns 1 and 3 integrated with the drop's own
-        mass terms and gravity along the snatch flight path (about 0.1 s more
-        per drop).
+        Opening model giving t_f at snatch and the inflation schedule:
+        ``closed`` (default), the paper's closed form; ``numerical``, eqns 1 and
+        3 integrated with the drop's own mass terms and gravity along the
+        snatch flight path (about 0.1 s more per drop).
     root : Path, optional
         JSBSim root directory; defaults to :func:`jsbsim_root`.
     planet : Path, optional
         A JSBSim planet file to load instead of the Earth (for example one with
         a tiny GM, to check a gravity-free deployment).
     wind : callable, optional
-        ``wind(altitude_ft) -> (north_fps, east_fps)``: a wind that changes
-        with altitude, written to JSBSim's ``atmosphere/wind-north-fps`` and
+        ``wind(altitude_ft) -> (north_fps, east_fps)``: a wind [ft/s] that changes
+        with altitude [ft], written to JSBSim's ``atmosphere/wind-north-fps`` and
         ``-east-fps`` as the load descends. Without it the wind is what the run
         script sets.
+
+    Raises
+    ------
+    DropError
+        When the run script does not exist.
 
     Examples
     --------
@@ -233,6 +279,8 @@ class Drop:
         self.solver = solver
         self.planet = planet
         self.wind = wind
+        # The temporary folder of a drop built by from_options without a directory; run() removes it.
+        self._scratch = None
 
     @classmethod
     def from_options(cls, model, altitude_ft, velocity_fps, heading_deg=0.0, deploy_delay_s=1.0,
@@ -240,28 +288,73 @@ class Drop:
                      ground_elevation_ft=0.0, **kwargs):
         """A drop released level at ``altitude_ft`` and ``velocity_fps``.
 
-        Deployment is ``deploy_delay_s`` after release, or, with
-        ``static_line_ft``, when the load is that far from the aircraft (plus
-        ``deploy_delay_s``). ``properties`` (name -> value) are set by an event
-        at release, for example ``{"parachute/porosity": 0.054}``. The run
-        script is written to ``directory`` (a temporary one by default) and run
-        like any other; ``kwargs`` go to :class:`Drop`.
+        Parameters
+        ----------
+        model : str
+            A model under the JSBSim root's ``aircraft/``, for example ``flat28-200lb``.
+        altitude_ft : float
+            Release altitude above sea level [ft], at least
+            :data:`MIN_RELEASE_HEIGHT_FT` above the ground and at most
+            :data:`MAX_RELEASE_ALTITUDE_FT`.
+        velocity_fps : float
+            Release airspeed [ft/s], within :data:`VELOCITY_LIMIT`.
+        heading_deg : float
+            Release heading [deg], 0 north, 90 east.
+        deploy_delay_s : float
+            Deployment after release, or after the static line is stretched [s],
+            within :data:`DEPLOY_DELAY_LIMIT`.
+        directory : str or Path, optional
+            Folder for the run script and the initialization file. By default
+            a temporary folder, which :meth:`run` removes when it returns (such
+            a drop runs once).
+        properties : dict, optional
+            Property name -> value set by an event at release, for example
+            ``{"parachute/porosity": 0.054}``.
+        static_line_ft : float, optional
+            Deploy when the load is this far from the aircraft [ft] (plus
+            ``deploy_delay_s``) instead of at a time.
+        latitude_deg, longitude_deg : float
+            Release point [deg].
+        ground_elevation_ft : float
+            Ground elevation above sea level [ft].
+        **kwargs
+            Passed to :class:`Drop` (``solver``, ``root``, ``planet``, ``wind``).
+
+        Returns
+        -------
+        Drop
+            The drop, not yet run.
+
+        Raises
+        ------
+        DropError
+            When the altitude, velocity or deployment delay is outside its range.
         """
-        for name, value, low, high in (("altitude_ft", altitude_ft, ground_elevation_ft + 50.0, 100000.0),
-                                       ("velocity_fps", velocity_fps, 1.0, 2000.0),
-                                       ("deploy_delay_s", deploy_delay_s, 0.0, 600.0)):
-            if not low <= value <= high:
-                raise DropError(f"{name} = {value:g} is outside the accepted range [{low:g}, {high:g}]")
-        directory = Path(directory or tempfile.mkdtemp(prefix="jsbchute-"))
+        altitude_limit = Limit(ground_elevation_ft + MIN_RELEASE_HEIGHT_FT, MAX_RELEASE_ALTITUDE_FT, "ft")
+        for name, value, limit in (("altitude_ft", altitude_ft, altitude_limit),
+                                   ("velocity_fps", velocity_fps, VELOCITY_LIMIT),
+                                   ("deploy_delay_s", deploy_delay_s, DEPLOY_DELAY_LIMIT)):
+            if limit.violated(value):
+                raise DropError(limit.message(name, value))
+        scratch = None
+        if directory is None:
+            scratch = tempfile.TemporaryDirectory(prefix="jsbchute-")
+            directory = scratch.name
+        directory = Path(directory)
         directory.mkdir(parents=True, exist_ok=True)
         init = directory / "release.xml"
         init.write_text(release_initialization(altitude_ft, velocity_fps, heading_deg, latitude_deg, longitude_deg,
                                                ground_elevation_ft))
         script = directory / "drop.xml"
         script.write_text(drop_script(model, init, deploy_delay_s, properties, static_line_ft))
-        return cls(script, **kwargs)
+        drop = cls(script, **kwargs)
+        drop._scratch = scratch
+        return drop
 
     def _load(self):
+        if not self.script.is_file():
+            raise DropError(f"run script {self.script} no longer exists (a drop from options without a directory "
+                            "runs once)")
         # JSBSim prints a banner when it starts unless told not to.
         os.environ.setdefault("JSBSIM_DEBUG", "0")
         fdm = jsbsim.FGFDMExec(str(self.root))
@@ -279,293 +372,537 @@ class Drop:
         return fdm
 
     def run(self, max_time_s=3600.0, stop_after_inflation=False):
-        """Run the drop to ground contact (or to full inflation); returns a :class:`DropResult`.
+        """Run the drop to ground contact, or to full inflation.
 
-        Raises :class:`DropError` (with the partial result attached) when the
-        model lacks a parachute, the deployment never comes, or the payload
-        lands before snatch.
+        Parameters
+        ----------
+        max_time_s : float
+            Simulation time [s] after which the drop stops (status TIME_LIMIT).
+        stop_after_inflation : bool
+            Stop at full inflation (status INFLATED) instead of at the ground.
+
+        Returns
+        -------
+        DropResult
+            The summary and the time history of a drop that landed, inflated or
+            cannot fill.
+
+        Raises
+        ------
+        DropError
+            With the partial result and its status attached, when the model
+            lacks a parachute, the deployment never comes, the payload lands
+            before snatch, the canopy is invalid at snatch, or the script or the
+            time limit ends the drop before ground contact.
         """
-        fdm = self._load()
-        canopy_values = read_canopy(fdm, self.script)
-        simulation = _Simulation(fdm, canopy_values, self.solver, self.script, self.wind)
-        return simulation.run(max_time_s, stop_after_inflation)
+        try:
+            fdm = self._load()
+            canopy_values = read_canopy(fdm, self.script)
+            simulation = _Simulation(fdm, canopy_values, self.solver, self.script, self.wind, max_time_s,
+                                     stop_after_inflation)
+            return simulation.run()
+        finally:
+            if self._scratch is not None:
+                self._scratch.cleanup()
+
+
+@dataclass(frozen=True)
+class _Phase:
+    """One phase of a drop: what the step loop does in it.
+
+    The callables take the :class:`_Simulation`; None means nothing to do.
+
+    Parameters
+    ----------
+    name : str
+        The label of its rows in the history's ``phase`` column.
+    record_every : int
+        Steps between history rows [-]: 1, or :data:`COARSE_RECORD_EVERY` for
+        a coarse record (its step count restarts when the phase begins, so
+        that its first state is recorded).
+    check_time_every : int
+        Steps between checks of the time limit [-].
+    on_landing : Status
+        How the drop ends at ground contact in this phase.
+    on_script_end : Status
+        How the drop ends when the run script does.
+    begin : callable, optional
+        What happens when the phase begins.
+    ended : callable, optional
+        Checked before each step: True when the phase is over. Without it the
+        phase lasts until the drop ends.
+    before_step, after_step : callable, optional
+        What happens before and after each JSBSim step.
+    next : callable, optional
+        Called when ``ended``: the next phase's name, or the Status the drop ends with.
+    landing_label : str, optional
+        The label of the row recorded at ground contact; the phase's name by default.
+    """
+
+    name: str
+    record_every: int
+    check_time_every: int
+    on_landing: Status
+    on_script_end: Status
+    begin: Callable | None = None
+    ended: Callable | None = None
+    before_step: Callable | None = None
+    after_step: Callable | None = None
+    next: Callable | None = None
+    landing_label: str | None = None
+
+
+def _nodes(fdm, names, accessor):
+    """Bound accessors (``get_double_value`` or ``set_double_value``) of JSBSim property nodes, by short name."""
+    manager = fdm.get_property_manager()
+    accessors = {}
+    for short, name in names.items():
+        node = manager.get_node(name)
+        if node is None:
+            raise DropError(f"the model has no property {name}")
+        accessors[short] = getattr(node, accessor)
+    return SimpleNamespace(**accessors)
+
+
+def _to_body(magnitude, direction, to_body):
+    """JSBSim's FGExternalForce: ``to_body`` (3 x 3, rows) times magnitude x direction [lb].
+
+    The operations are those of FGMatrix33 * FGColumnVector3, in its order, so
+    that the result is JSBSim's to the last bit.
+    """
+    x, y, z = magnitude * direction[0], magnitude * direction[1], magnitude * direction[2]
+    first, second, third = to_body
+    return (x * first[0] + y * first[1] + z * first[2],
+            x * second[0] + y * second[1] + z * second[2],
+            x * third[0] + y * third[1] + z * third[2])
+
+
+def _wind_to_body(alpha, beta):
+    """The wind-to-body matrix of angle of attack ``alpha`` and sideslip ``beta`` [rad], as rows.
+
+    FGAuxiliary::UpdateWindMatrices' definition of JSBSim's WIND frame (its
+    first column is the air-relative velocity's direction in body axes). Built
+    here from ``aero/alpha-rad`` and ``aero/beta-rad`` rather than read with
+    ``get_Tw2b()``, which makes a numpy.matrix (4 us, and a warning) per call.
+    """
+    ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
+    return ((ca * cb, -ca * sb, -sa),
+            (sb, cb, 0.0),
+            (sa * cb, -sa * sb, ca))
 
 
 class _Simulation:
-    """The step loop of one drop."""
+    """The step loop of one drop, through the phases of :data:`PHASES`."""
 
-    def __init__(self, fdm, canopy_values, solver, source, wind=None):
+    def __init__(self, fdm, canopy_values, solver, source, wind, max_time_s, stop_after_inflation):
         self.fdm = fdm
-        self.wind = wind
         self.solver = solver
         self.source = source
-        self.body_mass = fdm["inertia/mass-slugs"]
-        self._set_canopy(canopy_values)
-        self.recorder = _Recorder()
-        self.release = (fdm["position/lat-geod-deg"], fdm["position/long-gc-deg"], fdm["position/h-sl-ft"],
-                        fdm["simulation/sim-time-sec"])
-        self.phase = "freefall"
-        self.events = {}
-        self.peak = (0.0, math.nan)
-        self.schedule_T = 0.0
-        self.landed = False
-
-    def _set_canopy(self, canopy_values):
-        self.canopy_values = canopy_values
-        self.canopy = Canopy(canopy_values["diameter_ft"], canopy_values["cd"],
-                             canopy_values["max_diameter_ratio"], canopy_values["line_length_ft"])
-        self.drag_area_max = float(self.canopy.drag_area_ft2)
-        self.payload_mass = self.body_mass - canopy_values["weight_lbs"] / STANDARD_GRAVITY
-
-    def run(self, max_time_s, stop_after_inflation=False):
-        fdm = self.fdm
+        self.wind = wind
         self.max_time_s = max_time_s
         self.stop_after_inflation = stop_after_inflation
-        self.step = 0
-        # Free fall until a script event commands deployment.
-        release_north, release_east = fdm["velocities/v-north-fps"], fdm["velocities/v-east-fps"]
-        while fdm[DEPLOY_COMMAND] < 0.5:
-            elapsed = fdm["simulation/sim-time-sec"] - self.release[3]
-            fdm[AIRCRAFT_DISTANCE] = math.sqrt((fdm["position/from-start-neu-n-ft"] - release_north * elapsed) ** 2
-                                               + (fdm["position/from-start-neu-e-ft"] - release_east * elapsed) ** 2
-                                               + (fdm["position/h-sl-ft"] - self.release[2]) ** 2)
-            if self._landed_or_stopped(coarse=True):
-                return self._finish(Status.LANDED_BEFORE_SNATCH if self.landed else self.stop_reason)
-        self.phase = "deploying"
-        self.events["deploy_time_s"] = fdm["simulation/sim-time-sec"]
-        line_paid_out = 0.0
-        dt = fdm["simulation/dt"]
-        while line_paid_out < self.canopy_values["line_length_ft"]:
-            line_paid_out += math.sqrt(sum(component**2 for component in self._air_velocity())) * dt
-            if self._landed_or_stopped(coarse=False):
-                return self._finish(Status.LANDED_BEFORE_SNATCH if self.landed else self.stop_reason)
-        try:
-            filling_time = self._snatch(fdm["simulation/sim-time-sec"])
-        except InputError as error:
-            self._record(0.0)
-            return self._finish(Status.INVALID_CANOPY, detail=str(error))
-        if filling_time is None:
-            self._record(0.0)
-            return self._finish(Status.DOES_NOT_FILL)
-        return self._inflate(filling_time)
+        # What the loop reads at every step or row, and writes, as bound property-node accessors.
+        self.read = _nodes(fdm, {
+            "time": "simulation/sim-time-sec", "dt": "simulation/dt", "on_ground": "contact/unit/WOW",
+            "deploy_command": DEPLOY_COMMAND,
+            "latitude": "position/lat-geod-deg", "longitude": "position/long-gc-deg", "altitude": "position/h-sl-ft",
+            "north": "position/from-start-neu-n-ft", "east": "position/from-start-neu-e-ft",
+            "v_north": "velocities/v-north-fps", "v_east": "velocities/v-east-fps", "v_down": "velocities/v-down-fps",
+            "wind_north": "atmosphere/total-wind-north-fps", "wind_east": "atmosphere/total-wind-east-fps",
+            "wind_down": "atmosphere/total-wind-down-fps",
+            "density": "atmosphere/rho-slugs_ft3", "sea_level_density": "atmosphere/rho-sl-slugs_ft3",
+            "drag_area": DRAG_AREA, "alpha": "aero/alpha-rad", "beta": "aero/beta-rad",
+            "drag": f"{DRAG_FORCE}/{MAGNITUDE}", "mass": f"{MASS_FORCE}/{MAGNITUDE}",
+            "normal": f"{NORMAL_FORCE}/{MAGNITUDE}",
+            **{f"external_{axis}": f"forces/fb{axis}-external-lbs" for axis in "xyz"},
+            **{f"aero_{axis}": f"forces/fb{axis}-aero-lbs" for axis in "xyz"},
+        }, "get_double_value")
+        self.write = _nodes(fdm, {
+            "aircraft_distance": AIRCRAFT_DISTANCE, "drag_area": DRAG_AREA, "air_mass": AIR_MASS,
+            "air_mass_rate": AIR_MASS_RATE,
+            "wind_north": "atmosphere/wind-north-fps", "wind_east": "atmosphere/wind-east-fps",
+            **{f"normal_{axis}": f"{NORMAL_FORCE}/{axis}" for axis in "xyz"},
+        }, "set_double_value")
+        self.propagate = fdm.get_propagate()
+        # The WIND-frame forces' directions are fixed in the reactions file.
+        self.drag_direction = tuple(fdm[f"{DRAG_FORCE}/{axis}"] for axis in "xyz")
+        self.mass_direction = tuple(fdm[f"{MASS_FORCE}/{axis}"] for axis in "xyz")
+        # The normal force's direction as written for the coming step, and as applied in the last one.
+        self.normal_direction = tuple(fdm[f"{NORMAL_FORCE}/{axis}"] for axis in "xyz")
+        self.applied_normal_direction = self.normal_direction
 
-    def _inflate(self, filling_time):
-        """Step from snatch to full inflation, writing the schedule for each coming state.
+        self.body_mass = fdm["inertia/mass-slugs"]
+        self.canopy_values = canopy_values
+        self.canopy, self.payload_mass = self._canopy(canopy_values)
+        read = self.read
+        self.release = (read.latitude(), read.longitude(), read.altitude(), read.time())
+        self.release_velocity = (read.v_north(), read.v_east())
 
-        JSBSim integrates first and then evaluates the forces at the new state, so
-        what is written before a step acts at the state one step later: the schedule
-        is that of t + dt. Its second-order Adams-Bashforth integrator errs by dt/2
-        times any jump in the acceleration; the jumps come at snatch and as eqn 8's
-        rate switches on, so the start of the inflation runs at a finer step.
+        self.phase = PHASES["freefall"]
+        self.steps = 0
+        self.rows = []
+        #: The summary's deployment and snatch values, by summary key.
+        self.events = {}
+        self.detail = None
+        self.peak = (0.0, math.nan)
+        self.line_paid_out_ft = 0.0
+        self.line_dt = 0.0
+        self.script_dt = read.dt()
+        self.fine_steps = False
+        self.filling_time = None
+        self.schedule = None
+        #: Dimensionless time of the present state and of the coming one [-].
+        self.schedule_T = 0.0
+        self.coming_T = 0.0
+
+    def _canopy(self, canopy_values):
+        """The :class:`Canopy` of ``canopy_values`` and the payload's mass m_s = M_b - m_p [slug]."""
+        canopy = Canopy(canopy_values["diameter_ft"], canopy_values["cd"],
+                        canopy_values["max_diameter_ratio"], canopy_values["line_length_ft"])
+        return canopy, self.body_mass - canopy_values["weight_lbs"] / STANDARD_GRAVITY
+
+    def run(self):
+        """Run the phases from release to the drop's end; returns its :class:`DropResult` (see :meth:`Drop.run`)."""
+        outcome = "freefall"
+        while not isinstance(outcome, Status):
+            self._begin(outcome)
+            outcome = self._step_through(self.phase)
+        return self._finish(outcome)
+
+    def _begin(self, name):
+        self.phase = PHASES[name]
+        if self.phase.record_every > 1:
+            self.steps = 0
+        if self.phase.begin is not None:
+            self.phase.begin(self)
+
+    def _step_through(self, phase):
+        """The step loop: step JSBSim through ``phase`` until it ends or the drop does.
+
+        Each step: the phase's end check and before-step work; at the steps they
+        are due, the wind profile (every :data:`WIND_UPDATE_EVERY` steps), a
+        history row and the time limit; the ground contact; JSBSim's step; the
+        phase's after-step work. What the loop needs is taken into local names
+        first: the long descent runs it some 10^4 times.
+
+        Returns
+        -------
+        str or Status
+            The next phase's name, or how the drop ended.
         """
-        fdm = self.fdm
-        script_dt = fdm["simulation/dt"]
-        fdm.set_dt(script_dt / INFLATION_SUBSTEPS)
-        fine = True
-        snatch = self.events["snatch_time_s"]
+        run, on_ground, time = self.fdm.run, self.read.on_ground, self.read.time
+        ended, before_step, after_step = phase.ended, phase.before_step, phase.after_step
+        hooked = ended is not None or before_step is not None
+        record_every, check_time_every, max_time = phase.record_every, phase.check_time_every, self.max_time_s
+        wind = self.wind
+        # Steps between any of the periodic checks: one modulo per step.
+        period = math.gcd(record_every, check_time_every, WIND_UPDATE_EVERY if wind is not None else 0)
+        steps = self.steps
         while True:
-            time = fdm["simulation/sim-time-sec"]
-            if fine and (time - snatch) / filling_time > FINE_STEPS_UNTIL_T:
-                fdm.set_dt(script_dt)
-                fine = False
-            self.schedule_T = (time - snatch) / filling_time
-            T_next = (time + fdm["simulation/dt"] - snatch) / filling_time
-            if T_next >= 1.0:
-                break
-            self._write_schedule(T_next, filling_time)
-            if self._landed_or_stopped(coarse=False):
-                return self._finish(Status.OK if self.landed else self.stop_reason)
-        fdm.set_dt(script_dt)
-        self._set_full_canopy()
-        if self.stop_after_inflation:
-            self._record(self._riser_force())
-            return self._finish(Status.INFLATED)
-        return self._descend()
+            if hooked:
+                if ended is not None and ended(self):
+                    # The count goes on into the next phase (for the wind profile's steps).
+                    self.steps = steps
+                    return phase.next(self)
+                if before_step is not None:
+                    before_step(self)
+            if steps % period == 0:
+                if wind is not None and steps % WIND_UPDATE_EVERY == 0:
+                    self._update_wind()
+                if steps % record_every == 0:
+                    self._record()
+                if steps % check_time_every == 0 and time() > max_time:
+                    return Status.TIME_LIMIT
+            if on_ground() >= 0.5:
+                self._record(label=phase.landing_label)
+                return phase.on_landing
+            steps += 1
+            if not run():
+                return phase.on_script_end
+            if after_step is not None:
+                after_step(self)
+
+    # Freefall.
+
+    def _deployment_commanded(self):
+        return self.read.deploy_command() >= 0.5
+
+    def _write_aircraft_distance(self):
+        """Distance from the releasing aircraft, which flies on level at the release velocity [ft]."""
+        read = self.read
+        release_north, release_east = self.release_velocity
+        elapsed = read.time() - self.release[3]
+        self.write.aircraft_distance(math.sqrt((read.north() - release_north * elapsed) ** 2
+                                               + (read.east() - release_east * elapsed) ** 2
+                                               + (read.altitude() - self.release[2]) ** 2))
+
+    # Deployment.
+
+    def _start_deployment(self):
+        self.events["deploy_time_s"] = self.read.time()
+        self.line_paid_out_ft = 0.0
+        self.line_dt = self.read.dt()
+
+    def _pay_out_lines(self):
+        self.line_paid_out_ft += self._air_velocity()[3] * self.line_dt
+
+    def _lines_stretched(self):
+        return self.line_paid_out_ft >= self.canopy_values["line_length_ft"]
+
+    def _snatch(self):
+        """The opening model at the snatch conditions: inflating next, or the drop ends here."""
+        time = self.read.time()
+        try:
+            # Script events may have changed the canopy since the model was loaded.
+            self.canopy_values = read_canopy(self.fdm, self.source)
+            self.canopy, self.payload_mass = self._canopy(self.canopy_values)
+            *_, down, speed = self._air_velocity()
+            sigma = self.read.density() / self.read.sea_level_density()
+            gamma = math.degrees(math.asin(down / speed))
+            options = {"gravity": True, "flight_path_angle_deg": gamma,
+                       "canopy_weight_lb": self.canopy_values["weight_lbs"]} if self.solver == "numerical" else {}
+            opening = solve_opening(self.payload_mass * STANDARD_GRAVITY, speed, self.canopy,
+                                    self.canopy_values["porosity"], sigma=sigma, solver=self.solver, **options)
+        except InputError as error:
+            self.detail = str(error)
+            self._record(riser_force=0.0)
+            return Status.INVALID_CANOPY
+        self.events.update(snatch_time_s=time, snatch_altitude_ft=self.read.altitude(),
+                           snatch_velocity_fps=speed, snatch_sigma=sigma, snatch_flight_path_deg=gamma,
+                           filling_time_s=float(opening.filling_time_s) if opening.fills else None)
+        if not opening.fills:
+            self._record(riser_force=0.0)
+            return Status.DOES_NOT_FILL
+        self.filling_time = float(opening.filling_time_s)
+        self.schedule = get_model(self.solver).schedule(self.canopy, self.filling_time)
+        return "inflating"
+
+    # Inflation.
+
+    def _start_inflation(self):
+        """Fine steps from snatch.
+
+        JSBSim's second-order Adams-Bashforth integrator errs by dt/2 times any
+        jump in the acceleration; the jumps come at snatch and as eqn 8's rate
+        switches on, so the start of the inflation runs at a finer step.
+        """
+        self.script_dt = self.read.dt()
+        self.fdm.set_dt(self.script_dt / INFLATION_SUBSTEPS)
+        self.fine_steps = True
+        self._advance_inflation()
+
+    def _advance_inflation(self):
+        """T of the present state and of the coming one; back to the script's step once past the fine start."""
+        time = self.read.time()
+        snatch = self.events["snatch_time_s"]
+        T = (time - snatch) / self.filling_time
+        if self.fine_steps and T > FINE_STEPS_UNTIL_T:
+            self.fdm.set_dt(self.script_dt)
+            self.fine_steps = False
+        self.schedule_T = T
+        self.coming_T = (time + self.read.dt() - snatch) / self.filling_time
+        self.applied_normal_direction = self.normal_direction
+
+    def _filled(self):
+        return self.coming_T >= 1.0
+
+    def _write_schedule(self):
+        """The schedule of the coming state (JSBSim evaluates the forces after it integrates).
+
+        Drag area, air mass and its rate at T of the coming state, and the
+        direction of ``parachute-normal``: against the part of gravity normal
+        to the path.
+        """
+        T, rho, write = self.coming_T, self.read.density(), self.write
+        write.drag_area(self.schedule.drag_area_ft2(T))
+        write.air_mass(self.schedule.air_mass_slugs(T, rho))
+        write.air_mass_rate(self.schedule.air_mass_rate_slugs_per_s(T, rho))
+        north, east, down, speed = self._air_velocity()
+        sin_path = down / speed
+        normal = (-sin_path * north / speed, -sin_path * east / speed, 1.0 - sin_path * down / speed)
+        length = math.sqrt(normal[0] ** 2 + normal[1] ** 2 + normal[2] ** 2)
+        # On a vertical path gravity has no part across it; the last direction stays.
+        if length > 1e-9:
+            self.normal_direction = x, y, z = -normal[0] / length, -normal[1] / length, -normal[2] / length
+            write.normal_x(x)
+            write.normal_y(y)
+            write.normal_z(z)
+
+    def _after_inflation(self):
+        """Descending next, or, to stop at full inflation, the first state of the full canopy recorded."""
+        if not self.stop_after_inflation:
+            return "descending"
+        self._begin("descending")
+        self._record()
+        return Status.INFLATED
+
+    # Descent.
+
+    def _set_full_canopy(self):
+        """The full canopy's drag area; the air masses have settled (rate zero) as the opening model ends."""
+        self.fdm.set_dt(self.script_dt)
+        self.write.drag_area(float(self.schedule.drag_area_ft2(1.0)))
+        self.write.air_mass(0.0)
+        self.write.air_mass_rate(0.0)
+        self.schedule_T = 1.0
+
+    # The state, the forces and the record.
 
     def _update_wind(self):
         """Write the wind profile's wind at the present altitude to JSBSim's atmosphere."""
-        north, east = self.wind(self.fdm["position/h-sl-ft"])
-        self.fdm["atmosphere/wind-north-fps"] = north
-        self.fdm["atmosphere/wind-east-fps"] = east
-
-    def _descend(self):
-        """The long descent under the full canopy: JSBSim alone, recorded at intervals."""
-        fdm = self.fdm
-        weight_on_wheels = fdm.get_property_manager().get_node("contact/unit/WOW").get_double_value
-        run = fdm.run
-        while True:
-            self._record(self._riser_force())
-            if fdm["simulation/sim-time-sec"] > self.max_time_s:
-                return self._finish(Status.TIME_LIMIT)
-            for step in range(COARSE_RECORD_EVERY):
-                if self.wind is not None and step % WIND_UPDATE_EVERY == 0:
-                    self._update_wind()
-                if weight_on_wheels() >= 0.5:
-                    self.phase = "landed"
-                    self._record(self._riser_force())
-                    return self._finish(Status.OK)
-                if not run():
-                    return self._finish(Status.SCRIPT_ENDED)
-
-    def _landed_or_stopped(self, coarse):
-        """Record, check for ground contact, and advance one step; True when the drop is over."""
-        fdm = self.fdm
-        if self.wind is not None and self.step % WIND_UPDATE_EVERY == 0:
-            self._update_wind()
-        if not coarse or self.step % COARSE_RECORD_EVERY == 0:
-            self._record(self._riser_force())
-        self.landed = fdm["contact/unit/WOW"] >= 0.5
-        if self.landed:
-            self._record(self._riser_force())
-            if self.phase == "descending":
-                self.phase = "landed"
-            return True
-        if fdm["simulation/sim-time-sec"] > self.max_time_s:
-            self.stop_reason = Status.TIME_LIMIT
-            return True
-        self.step += 1
-        if not fdm.run():
-            self.stop_reason = Status.NEVER_DEPLOYED if self.phase == "freefall" else Status.SCRIPT_ENDED
-            return True
-        return False
+        north, east = self.wind(self.read.altitude())
+        self.write.wind_north(north)
+        self.write.wind_east(east)
 
     def _air_velocity(self):
-        """Air-relative velocity (north, east, down) [ft/s]."""
-        fdm = self.fdm
-        return (
-            fdm["velocities/v-north-fps"] - fdm["atmosphere/total-wind-north-fps"],
-            fdm["velocities/v-east-fps"] - fdm["atmosphere/total-wind-east-fps"],
-            fdm["velocities/v-down-fps"] - fdm["atmosphere/total-wind-down-fps"],
-        )
+        """Air-relative velocity of the present state.
 
-    def _snatch(self, time):
-        fdm = self.fdm
-        # Script events may have changed the canopy since the model was loaded.
-        self._set_canopy(read_canopy(fdm, self.source))
-        air = self._air_velocity()
-        speed = math.sqrt(air[0] ** 2 + air[1] ** 2 + air[2] ** 2)
-        sigma = fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"]
-        gamma = math.degrees(math.asin(air[2] / speed))
-        options = {"gravity": True, "flight_path_angle_deg": gamma,
-                   "canopy_weight_lb": self.canopy_values["weight_lbs"]} if self.solver == "numerical" else {}
-        opening = solve_opening(self.payload_mass * STANDARD_GRAVITY, speed, self.canopy,
-                                self.canopy_values["porosity"], sigma=sigma, solver=self.solver, **options)
-        self.events.update(snatch_time_s=time, snatch_altitude_ft=fdm["position/h-sl-ft"],
-                           snatch_velocity_fps=speed, snatch_sigma=sigma, snatch_flight_path_deg=gamma,
-                           filling_time_s=float(opening.filling_time_s) if opening.fills else None,
-                           predicted_peak_force_lbs=float(opening.peak_force_lbs) if opening.fills else None)
-        if not opening.fills:
-            return None
-        self.phase = "inflating"
-        return float(opening.filling_time_s)
+        Returns
+        -------
+        tuple of float
+            North, east and down components and the speed [ft/s], from JSBSim's
+            north-east-down velocity and total wind.
+        """
+        read = self.read
+        north = read.v_north() - read.wind_north()
+        east = read.v_east() - read.wind_east()
+        down = read.v_down() - read.wind_down()
+        return north, east, down, math.sqrt(north**2 + east**2 + down**2)
 
-    def _write_schedule(self, T, filling_time):
-        """Drag area, air mass and its rate at dimensionless time T, and the normal force's direction."""
-        fdm = self.fdm
-        rho = fdm["atmosphere/rho-slugs_ft3"]
-        D_o = self.canopy_values["diameter_ft"]
-        fdm[DRAG_AREA] = self.drag_area_max * T
-        fdm[AIR_MASS] = float(included_mass(rho, D_o, T) + apparent_mass(rho, D_o, T))
-        fdm[AIR_MASS_RATE] = float(included_mass_slope(rho, D_o, T) + apparent_mass_slope(rho, D_o, T)) / filling_time
-        # parachute-normal acts against the part of gravity normal to the path.
-        north, east, down = self._air_velocity()
-        speed = math.sqrt(north**2 + east**2 + down**2)
-        sin_path = down / speed
-        normal = (-sin_path * north / speed, -sin_path * east / speed, 1.0 - sin_path * down / speed)
-        length = math.sqrt(sum(component**2 for component in normal))
-        if length > 1e-9:
-            for axis, component in zip("xyz", normal):
-                fdm[f"{NORMAL_FORCE}/{axis}"] = -component / length
+    def _parachute_force(self):
+        """The parachute's force on the body, as JSBSim applied it in the last step, in body axes [lb].
 
-    def _set_full_canopy(self):
-        fdm = self.fdm
-        fdm[DRAG_AREA] = self.drag_area_max
-        fdm[AIR_MASS] = 0.0
-        fdm[AIR_MASS_RATE] = 0.0
-        self.schedule_T = 1.0
-        self.phase = "descending"
-        self.events["full_inflation_time_s"] = fdm["simulation/sim-time-sec"]
+        JSBSim publishes only the sum of all external reactions, so each of the
+        three forces is rebuilt as JSBSim built it: its magnitude (the
+        function's ``copyto``) times its direction, turned into body axes with
+        its frame's matrix - WIND: FGAuxiliary's Tw2b, LOCAL: FGPropagate's Tl2b,
+        both of the present state, at which JSBSim evaluated the forces - and
+        summed in the file's order. ``parachute-normal`` was applied with the
+        direction written before the last step, not the one written since. A
+        force of magnitude zero adds nothing and needs no matrix.
+        """
+        read = self.read
+        drag, mass, normal = read.drag(), read.mass(), read.normal()
+        x = y = z = 0.0
+        if drag or mass:
+            wind_to_body = _wind_to_body(read.alpha(), read.beta())
+            for magnitude, direction in ((drag, self.drag_direction), (mass, self.mass_direction)):
+                if magnitude:
+                    force_x, force_y, force_z = _to_body(magnitude, direction, wind_to_body)
+                    x, y, z = x + force_x, y + force_y, z + force_z
+        if normal:
+            with warnings.catch_warnings():
+                # get_Tl2b() makes a numpy.matrix, which numpy warns about.
+                warnings.simplefilter("ignore", PendingDeprecationWarning)
+                local_to_body = self.propagate.get_Tl2b().tolist()
+            force_x, force_y, force_z = _to_body(normal, self.applied_normal_direction, local_to_body)
+            x, y, z = x + force_x, y + force_y, z + force_z
+        return x, y, z
 
     def _riser_force(self):
-        """Force on the payload at the present state [lb], from the forces JSBSim applied.
+        """Force on the payload at the present state [lb]; see the module's derivation.
 
-        The payload (m_s) carries the model's aerodynamic force F_b and the riser
-        force; the body (M_b = m_s + m_p) carries F_b and the parachute's forces E,
-        so the riser force is (m_s / M_b) E - (m_p / M_b) F_b.
+        F = (m_s / M_b) E - (m_p / M_b) (F_b + X): E the parachute's forces, F_b the
+        model's aerodynamic force and X its other external reactions, all as
+        JSBSim applied them in the last step.
         """
-        fdm = self.fdm
+        read = self.read
         share = self.payload_mass / self.body_mass
-        components = [share * fdm[f"forces/fb{axis}-external-lbs"] - (1.0 - share) * fdm[f"forces/fb{axis}-aero-lbs"]
-                      for axis in "xyz"]
-        return self._track_peak(math.sqrt(sum(component**2 for component in components)))
-
-    def _track_peak(self, force):
+        parachute = self._parachute_force()
+        external = (read.external_x(), read.external_y(), read.external_z())
+        aero = (read.aero_x(), read.aero_y(), read.aero_z())
+        x, y, z = (share * own - (1.0 - share) * (on_payload + (total - own))
+                   for own, total, on_payload in zip(parachute, external, aero))
+        force = math.sqrt(x**2 + y**2 + z**2)
         if force > self.peak[0]:
-            self.peak = (force, self.fdm["simulation/sim-time-sec"])
+            self.peak = (force, read.time())
         return force
 
-    def _record(self, force):
-        fdm = self.fdm
-        time = fdm["simulation/sim-time-sec"]
-        # From the present velocities: velocities/vt-fps is the state's before the last step.
-        airspeed = math.sqrt(sum(component**2 for component in self._air_velocity()))
-        self.recorder.add(
-            time_s=time, phase=self.phase, latitude_deg=fdm["position/lat-geod-deg"],
-            longitude_deg=fdm["position/long-gc-deg"], altitude_ft=fdm["position/h-sl-ft"],
-            north_ft=fdm["position/from-start-neu-n-ft"], east_ft=fdm["position/from-start-neu-e-ft"],
-            v_north_fps=fdm["velocities/v-north-fps"], v_east_fps=fdm["velocities/v-east-fps"],
-            v_down_fps=fdm["velocities/v-down-fps"], airspeed_fps=airspeed,
-            dynamic_pressure_psf=0.5 * fdm["atmosphere/rho-slugs_ft3"] * airspeed**2,
-            sigma=fdm["atmosphere/rho-slugs_ft3"] / fdm["atmosphere/rho-sl-slugs_ft3"], T=self.schedule_T,
-            drag_area_ft2=fdm[DRAG_AREA], parachute_force_lbs=force,
-            load_factor_g=force / (self.payload_mass * STANDARD_GRAVITY),
-        )
+    def _record(self, riser_force=None, label=None):
+        """Keep a history row of the present state.
 
-    def _finish(self, status, detail=None):
-        history = self.recorder.arrays()
-        summary = self._summary(status, history, detail)
-        result = DropResult(summary, history)
+        Parameters
+        ----------
+        riser_force : float, optional
+            The row's parachute force [lb]; by default :meth:`_riser_force`.
+        label : str, optional
+            The row's phase; by default the present phase's name.
+        """
+        if riser_force is None:
+            riser_force = self._riser_force()
+        read = self.read
+        airspeed = self._air_velocity()[3]
+        rho = read.density()
+        self.rows.append((
+            read.time(), label or self.phase.name, read.latitude(), read.longitude(), read.altitude(),
+            read.north(), read.east(), read.v_north(), read.v_east(), read.v_down(),
+            airspeed, 0.5 * rho * airspeed**2, rho / read.sea_level_density(), self.schedule_T, read.drag_area(),
+            riser_force, riser_force / (self.payload_mass * STANDARD_GRAVITY),
+        ))
+
+    def _finish(self, status):
+        history = {name: np.asarray(values) for name, values in zip(HISTORY_COLUMNS, zip(*self.rows))}
+        result = DropResult(self._summary(status, history), history)
         if status.is_result:
             return result
-        what = f"{status} ({detail})" if detail else str(status)
+        what = f"{status} ({self.detail})" if self.detail else str(status)
         raise DropError(f"{self.source}: {what}; {_ADVICE[status]}", result, status)
 
-    def _summary(self, status, history, detail):
-        fdm = self.fdm
+    def _summary(self, status, history):
+        read = self.read
         lat0, lon0, h0, t0 = self.release
         weight = self.payload_mass * STANDARD_GRAVITY
         landed = status is Status.OK
         descending = history["phase"] == "descending"
         descent_rate = float(history["v_down_fps"][descending][-1]) if landed and descending.any() else None
+        north, east = read.north(), read.east()
         return DropSummary(
             status=status,
             script=str(self.source),
             solver=self.solver,
             release_time_s=t0, release_latitude_deg=lat0, release_longitude_deg=lon0, release_altitude_ft=h0,
-            deploy_time_s=self.events.get("deploy_time_s"),
-            snatch_time_s=self.events.get("snatch_time_s"),
-            snatch_altitude_ft=self.events.get("snatch_altitude_ft"),
-            snatch_velocity_fps=self.events.get("snatch_velocity_fps"),
-            snatch_sigma=self.events.get("snatch_sigma"),
-            snatch_flight_path_deg=self.events.get("snatch_flight_path_deg"),
-            filling_time_s=self.events.get("filling_time_s"),
+            **{key: self.events.get(key) for key in ("deploy_time_s", "snatch_time_s", "snatch_altitude_ft",
+                                                     "snatch_velocity_fps", "snatch_sigma",
+                                                     "snatch_flight_path_deg", "filling_time_s")},
             peak_force_lbs=self.peak[0] if self.peak[0] > 0 else None,
             peak_load_factor_g=self.peak[0] / weight if self.peak[0] > 0 else None,
             peak_time_s=None if math.isnan(self.peak[1]) else self.peak[1],
             descent_rate_fps=descent_rate,
-            landing_time_s=fdm["simulation/sim-time-sec"] if landed else None,
-            landing_latitude_deg=fdm["position/lat-geod-deg"] if landed else None,
-            landing_longitude_deg=fdm["position/long-gc-deg"] if landed else None,
-            landing_north_ft=fdm["position/from-start-neu-n-ft"] if landed else None,
-            landing_east_ft=fdm["position/from-start-neu-e-ft"] if landed else None,
-            drift_ft=math.hypot(fdm["position/from-start-neu-n-ft"], fdm["position/from-start-neu-e-ft"])
-            if landed else None,
+            landing_time_s=read.time() if landed else None,
+            landing_latitude_deg=read.latitude() if landed else None,
+            landing_longitude_deg=read.longitude() if landed else None,
+            landing_north_ft=north if landed else None,
+            landing_east_ft=east if landed else None,
+            drift_ft=math.hypot(north, east) if landed else None,
             weight_lb=weight,
             canopy={key: self.canopy_values[key] for key in
                     ("diameter_ft", "cd", "max_diameter_ratio", "porosity", "line_length_ft", "weight_lbs")},
-            detail=detail,
+            detail=self.detail,
         )
 
+
+#: The phases of a drop. The step loop runs one until its ``ended`` holds; its
+#: ``next`` then names the next phase or the Status the drop ends with. A new
+#: phase (say a reefed stage between snatch and full inflation) is one more
+#: entry, and a ``next`` that leads to it.
+PHASES = {phase.name: phase for phase in (
+    _Phase("freefall", record_every=COARSE_RECORD_EVERY, check_time_every=1,
+           on_landing=Status.LANDED_BEFORE_SNATCH, on_script_end=Status.NEVER_DEPLOYED,
+           ended=_Simulation._deployment_commanded, before_step=_Simulation._write_aircraft_distance,
+           next=lambda simulation: "deploying"),
+    _Phase("deploying", record_every=1, check_time_every=1,
+           on_landing=Status.LANDED_BEFORE_SNATCH, on_script_end=Status.SCRIPT_ENDED,
+           begin=_Simulation._start_deployment, ended=_Simulation._lines_stretched,
+           before_step=_Simulation._pay_out_lines, next=_Simulation._snatch),
+    _Phase("inflating", record_every=1, check_time_every=1,
+           on_landing=Status.OK, on_script_end=Status.SCRIPT_ENDED,
+           begin=_Simulation._start_inflation, ended=_Simulation._filled, before_step=_Simulation._write_schedule,
+           after_step=_Simulation._advance_inflation, next=_Simulation._after_inflation),
+    # The long descent checks the time limit at its rows only: one property read fewer per step.
+    _Phase("descending", record_every=COARSE_RECORD_EVERY, check_time_every=COARSE_RECORD_EVERY,
+           on_landing=Status.OK, on_script_end=Status.SCRIPT_ENDED, landing_label="landed",
+           begin=_Simulation._set_full_canopy),
+)}
 
 #: What to do about each way a drop can fail.
 _ADVICE = {
