@@ -15,8 +15,14 @@
     path angle below the horizontal, sin(gamma) = (v_down - wind_down) / v.
   - parachute-normal (LOCAL frame, direction written by jsbchute): the air mass's
     share of the acceleration across the path, m_air M_b g cos(gamma) / (M_b + m_air).
+
+  JSBSim publishes only the sum of all external reactions (forces/fb*-external-lbs),
+  so each function also copies its value to external_reactions/NAME/magnitude-lbs:
+  jsbchute rebuilds the parachute's own force on the payload from these, whatever
+  other external reactions the model has.
 -->
 <external_reactions>
+  <!-- Each force's magnitude [lb] as JSBSim last evaluated it (the functions' copyto). -->
   <property value="0">external_reactions/parachute-drag/magnitude-lbs</property>
   <property value="0">external_reactions/parachute-mass/magnitude-lbs</property>
   <property value="0">external_reactions/parachute-normal/magnitude-lbs</property>

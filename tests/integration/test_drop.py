@@ -1,6 +1,7 @@
 """Drops through JSBSim: every run script, the outputs, and what goes wrong."""
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -60,6 +61,46 @@ def test_altitude_deployment():
     result = Drop("scripts/flat28-200lb-altitude-deploy.xml").run()
     deploy = result.history["time_s"] >= result.summary.deploy_time_s
     assert result.history["altitude_ft"][deploy][0] == pytest.approx(1200, abs=5)
+
+
+def test_phases_follow_in_order():
+    phases = Drop("scripts/demo.xml").run().history["phase"]
+    order = [phase for i, phase in enumerate(phases) if i == 0 or phase != phases[i - 1]]
+    assert order == ["freefall", "deploying", "inflating", "descending", "landed"]
+
+
+def test_from_options_removes_its_temporary_folder():
+    drop = Drop.from_options("flat28-200lb", 3000.0, 200.0)
+    folder = drop.script.parent
+    assert (folder / "release.xml").is_file()
+    assert drop.run().status == "ok"
+    assert not folder.exists()
+    with pytest.raises(DropError, match="no longer exists"):
+        drop.run()
+
+
+def test_from_options_removes_its_temporary_folder_when_the_drop_fails():
+    drop = Drop.from_options("flat28-200lb", 3000.0, 200.0)
+    with pytest.raises(DropError, match="time limit reached"):
+        drop.run(max_time_s=1.0)
+    assert not drop.script.parent.exists()
+
+
+def test_from_options_keeps_a_given_directory(tmp_path):
+    Drop.from_options("flat28-200lb", 3000.0, 200.0, directory=tmp_path / "drop").run()
+    assert (tmp_path / "drop" / "drop.xml").is_file()
+
+
+@pytest.mark.parametrize("option, value, message", [
+    ("altitude_ft", 540.0, "altitude_ft = 540 ft is outside the accepted range [550, 100000] ft"),
+    ("velocity_fps", 0.0, "velocity_fps = 0 ft/s is outside the accepted range [1, 2000] ft/s"),
+    ("deploy_delay_s", -1.0, "deploy_delay_s = -1 s is outside the accepted range [0, 600] s"),
+    ("velocity_fps", float("nan"), "velocity_fps = nan ft/s is outside"),
+])
+def test_from_options_range_checks(option, value, message):
+    options = {"altitude_ft": 3000.0, "velocity_fps": 200.0, "deploy_delay_s": 1.0, option: value}
+    with pytest.raises(DropError, match=re.escape(message)):
+        Drop.from_options("flat28-200lb", ground_elevation_ft=500.0, **options)
 
 
 def test_outputs_written(tmp_path):

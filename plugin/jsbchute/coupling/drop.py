@@ -156,9 +156,45 @@ class Status(str, enum.Enum):
 class DropSummary:
     """What a drop did, in the units of the names; None where it did not happen.
 
-    :meth:`to_dict` gives the summary JSON's keys and values. Times are in [s]
-    from the start of the run script, positions in [deg] and [ft] (north and east
-    of the release point), speeds in [ft/s], forces and weights in [lb].
+    :meth:`to_dict` gives the summary JSON's keys and values.
+
+    Parameters
+    ----------
+    status : Status
+        How the drop ended.
+    script : str
+        The run script's path.
+    solver : str
+        The opening model's name.
+    release_time_s, deploy_time_s, snatch_time_s, peak_time_s, landing_time_s : float or None
+        Times from the start of the run script [s].
+    release_latitude_deg, release_longitude_deg, landing_latitude_deg, landing_longitude_deg : float or None
+        Geodetic latitude and longitude [deg].
+    release_altitude_ft, snatch_altitude_ft : float or None
+        Altitude above sea level [ft].
+    snatch_velocity_fps : float or None
+        Air-relative speed at snatch [ft/s].
+    snatch_sigma : float or None
+        Density ratio rho / rho_0 at snatch [-].
+    snatch_flight_path_deg : float or None
+        Air-relative flight-path angle below the horizontal at snatch [deg].
+    filling_time_s : float or None
+        t_f [s]; None when the canopy does not fill.
+    peak_force_lbs : float or None
+        Largest force on the payload [lb].
+    peak_load_factor_g : float or None
+        ``peak_force_lbs`` over the payload's weight [g].
+    descent_rate_fps : float or None
+        Downward speed at the last row under the full canopy [ft/s].
+    landing_north_ft, landing_east_ft, drift_ft : float or None
+        Landing point from the release point, and its distance [ft].
+    weight_lb : float
+        The payload's weight m_s g_0 [lb].
+    canopy : dict
+        The canopy used: diameter_ft [ft], cd [-], max_diameter_ratio [-],
+        porosity [-], line_length_ft [ft], weight_lbs [lb].
+    detail : str or None
+        Why the canopy was invalid at snatch (status INVALID_CANOPY), else None.
     """
 
     status: Status
@@ -186,9 +222,7 @@ class DropSummary:
     landing_east_ft: float | None
     drift_ft: float | None
     weight_lb: float
-    #: The canopy used: diameter_ft, cd, max_diameter_ratio, porosity, line_length_ft, weight_lbs.
     canopy: dict
-    #: Why the canopy was invalid at snatch (status INVALID_CANOPY), else None.
     detail: str | None = field(default=None, repr=False)
 
     def to_dict(self):
@@ -741,7 +775,7 @@ class _Simulation:
     def _set_full_canopy(self):
         """The full canopy's drag area; the air masses have settled (rate zero) as the opening model ends."""
         self.fdm.set_dt(self.script_dt)
-        self.write.drag_area(float(self.schedule.drag_area_ft2(1.0)))
+        self.write.drag_area(self.schedule.drag_area_ft2(1.0))
         self.write.air_mass(0.0)
         self.write.air_mass_rate(0.0)
         self.schedule_T = 1.0
@@ -773,13 +807,19 @@ class _Simulation:
         """The parachute's force on the body, as JSBSim applied it in the last step, in body axes [lb].
 
         JSBSim publishes only the sum of all external reactions, so each of the
-        three forces is rebuilt as JSBSim built it: its magnitude (the
-        function's ``copyto``) times its direction, turned into body axes with
-        its frame's matrix - WIND: FGAuxiliary's Tw2b, LOCAL: FGPropagate's Tl2b,
-        both of the present state, at which JSBSim evaluated the forces - and
-        summed in the file's order. ``parachute-normal`` was applied with the
-        direction written before the last step, not the one written since. A
-        force of magnitude zero adds nothing and needs no matrix.
+        three forces is rebuilt as JSBSim built it (FGExternalForce,
+        FGExternalReactions): its magnitude (the function's ``copyto``) times its
+        direction, turned into body axes with its frame's matrix of the present
+        state, at which JSBSim evaluated the forces - WIND: from alpha and beta
+        (:func:`_wind_to_body`), LOCAL: FGPropagate's Tl2b - and summed in the
+        file's order. ``parachute-normal`` was applied with the direction written
+        before the last step, not the one written since. A force of magnitude
+        zero adds nothing and needs no matrix.
+
+        Returns
+        -------
+        tuple of float
+            x, y, z in body axes [lb].
         """
         read = self.read
         drag, mass, normal = read.drag(), read.mass(), read.normal()
@@ -804,7 +844,7 @@ class _Simulation:
 
         F = (m_s / M_b) E - (m_p / M_b) (F_b + X): E the parachute's forces, F_b the
         model's aerodynamic force and X its other external reactions, all as
-        JSBSim applied them in the last step.
+        JSBSim applied them in the last step. The peak is kept as it goes.
         """
         read = self.read
         share = self.payload_mass / self.body_mass

@@ -10,6 +10,10 @@ def jsbsim_root():
 
     In a source checkout it is the repository root; an installed package
     carries a copy in ``jsbchute/jsbsim_root``.
+
+    Returns
+    -------
+    Path
     """
     package = Path(__file__).resolve().parents[1]
     source = package.parents[1]
@@ -39,7 +43,26 @@ def list_models(root=None):
 
 def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_deg=0.0, longitude_deg=0.0,
                            ground_elevation_ft=0.0):
-    """A JSBSim initialization file: level release at the given altitude (above sea level), speed and heading."""
+    """A JSBSim initialization file: a level release.
+
+    Parameters
+    ----------
+    altitude_ft : float
+        Altitude above sea level [ft].
+    velocity_fps : float
+        Speed along the body axis, level [ft/s].
+    heading_deg : float
+        Heading [deg], 0 north, 90 east.
+    latitude_deg, longitude_deg : float
+        Geodetic latitude and longitude [deg].
+    ground_elevation_ft : float
+        Ground elevation above sea level [ft].
+
+    Returns
+    -------
+    str
+        The ``<initialize>`` document.
+    """
     return f"""<?xml version="1.0"?>
 <initialize name="release">
   <ubody unit="FT/SEC">{velocity_fps:.10g}</ubody>
@@ -55,8 +78,24 @@ def release_initialization(altitude_ft, velocity_fps, heading_deg=0.0, latitude_
 def drop_script(model, initialization, deploy_delay_s, properties=None, static_line_ft=None):
     """A JSBSim run script: release at t = 0 (setting ``properties``), then deployment.
 
-    Deployment comes ``deploy_delay_s`` after release, or that long after the
-    static line of ``static_line_ft`` is stretched.
+    Parameters
+    ----------
+    model : str
+        The model under the JSBSim root's ``aircraft/``.
+    initialization : str or Path
+        The initialization file (see :func:`release_initialization`).
+    deploy_delay_s : float
+        Deployment after release, or after the static line is stretched [s].
+    properties : dict, optional
+        Property name -> value, set by an event at release.
+    static_line_ft : float, optional
+        Static-line length [ft]: deployment comes ``deploy_delay_s`` after the
+        load is this far from the aircraft.
+
+    Returns
+    -------
+    str
+        The ``<runscript>`` document (run to 3600 s at dt = 1/120 s).
     """
     settings = "".join(f'\n      <set name="{name}" value="{value:.10g}"/>' for name, value in (properties or {}).items())
     at_release = f"""
