@@ -826,10 +826,12 @@ class _Simulation:
         x = y = z = 0.0
         if drag or mass:
             wind_to_body = _wind_to_body(read.alpha(), read.beta())
-            for magnitude, direction in ((drag, self.drag_direction), (mass, self.mass_direction)):
-                if magnitude:
-                    force_x, force_y, force_z = _to_body(magnitude, direction, wind_to_body)
-                    x, y, z = x + force_x, y + force_y, z + force_z
+            if drag:
+                force_x, force_y, force_z = _to_body(drag, self.drag_direction, wind_to_body)
+                x, y, z = x + force_x, y + force_y, z + force_z
+            if mass:
+                force_x, force_y, force_z = _to_body(mass, self.mass_direction, wind_to_body)
+                x, y, z = x + force_x, y + force_y, z + force_z
         if normal:
             with warnings.catch_warnings():
                 # get_Tl2b() makes a numpy.matrix, which numpy warns about.
@@ -848,11 +850,12 @@ class _Simulation:
         """
         read = self.read
         share = self.payload_mass / self.body_mass
-        parachute = self._parachute_force()
-        external = (read.external_x(), read.external_y(), read.external_z())
-        aero = (read.aero_x(), read.aero_y(), read.aero_z())
-        x, y, z = (share * own - (1.0 - share) * (on_payload + (total - own))
-                   for own, total, on_payload in zip(parachute, external, aero))
+        rest = 1.0 - share
+        own_x, own_y, own_z = self._parachute_force()
+        # On the payload: its aerodynamics and the other external reactions (all of them less the parachute's).
+        x = share * own_x - rest * (read.aero_x() + (read.external_x() - own_x))
+        y = share * own_y - rest * (read.aero_y() + (read.external_y() - own_y))
+        z = share * own_z - rest * (read.aero_z() + (read.external_z() - own_z))
         force = math.sqrt(x**2 + y**2 + z**2)
         if force > self.peak[0]:
             self.peak = (force, read.time())
