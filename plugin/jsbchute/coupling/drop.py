@@ -14,8 +14,8 @@ the command reaches the line length ``parachute/line-length-ft``.
 ``inflating``: from snatch for the filling time t_f, which the opening model
 (:func:`jsbchute.opening.solve_opening`) gives at the snatch conditions that
 JSBSim reports: sigma, air-relative speed, flight-path angle. The drag area and
-the air masses follow the model's inflation schedule
-(:meth:`jsbchute.opening.get_model` ``(solver).schedule``).
+the air masses follow that model's inflation schedule,
+``jsbchute.opening.get_model(solver).schedule(canopy, t_f)``.
 ``descending``: the full canopy's drag until ground contact (``landed``).
 
 The force on the system during inflation
@@ -64,7 +64,8 @@ aerodynamics, on the payload. Hence
 
 from the forces JSBSim applied in the last step: E from the parachute's own
 three forces (:meth:`_Simulation._parachute_force`), X = (all external
-reactions) - E. With no canopy mass (m_p = 0) F is the parachute's force E alone;
+reactions) - E; ground reactions and engines are not counted in X. With no
+canopy mass (m_p = 0) F is the parachute's force E alone;
 with gravity off and no payload drag it is eqn 1's -m_s dv/dt. With m_air = 0
 the equations are those of a point mass with drag, and with g = 0 and a
 horizontal path they are eqn 1 itself. After t_f the air masses are taken as
