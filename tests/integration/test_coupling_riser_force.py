@@ -8,6 +8,7 @@ canopy carries in steady descent: its drag, less its weight when it has one.
 """
 
 import shutil
+import warnings
 
 import numpy as np
 import pytest
@@ -69,7 +70,8 @@ def test_parachute_forces_rebuilt_as_jsbsim_sums_them(script, monkeypatch):
         read = simulation.read
         assert simulation._parachute_force() == (read.external_x(), read.external_y(), read.external_z())
         if read.drag():
-            with pytest.warns(PendingDeprecationWarning):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", PendingDeprecationWarning)  # it is a numpy.matrix
                 jsbsim_matrix = simulation.fdm.get_auxiliary().get_Tw2b().tolist()
             assert [list(row) for row in drop_module._wind_to_body(read.alpha(), read.beta())] == jsbsim_matrix
         checked["rows"] += 1
