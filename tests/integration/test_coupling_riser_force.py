@@ -16,6 +16,8 @@ from jsbchute import Drop
 from jsbchute.coupling import drop as drop_module
 from jsbchute.coupling.scripts import drop_script, jsbsim_root, release_initialization
 
+pytestmark = pytest.mark.jsbsim
+
 #: A constant force on the payload, upward (LOCAL frame, direction -z), like a tow.
 LIFT_LBS = {"flat28-200lb": 40.0, "g12-a22": 200.0}
 LIFT = """
@@ -34,8 +36,9 @@ def _drop_with_lift(tmp_path, model, altitude_ft, velocity_fps, lift_lbs):
     """A drop of ``model`` with ``lift_lbs`` pushing its payload up, from a JSBSim root in ``tmp_path``."""
     root = tmp_path / "root"
     shutil.copytree(jsbsim_root() / "systems", root / "systems")
+    # The model's own folder, and what it includes from its neighbours (flat28-common).
+    shutil.copytree(jsbsim_root() / "aircraft", root / "aircraft")
     folder = root / "aircraft" / model
-    folder.mkdir(parents=True)
     text = (jsbsim_root() / "aircraft" / model / f"{model}.xml").read_text()
     assert REACTIONS in text
     force = LIFT.format(lbs=lift_lbs) if lift_lbs else ""

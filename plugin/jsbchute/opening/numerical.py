@@ -26,20 +26,23 @@ The filling time is the t_f at which the volume of eqn 3 reaches V_max, found
 by shooting: each trial t_f is one fixed-step fourth-order Runge-Kutta
 integration in u = T^(1/2) (in u the square roots of eqns 2 and 9 are smooth),
 for all cases at once.
+
+The drag area, the air masses and their rate are the model's
+:class:`~jsbchute.opening.schedule.InflationSchedule`, the same one a JSBSim
+drop writes.
 """
 
 import numpy as np
 
-from ..errors import check_range
+from ..errors import InputError, Limit, check_range
 from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
-from ..physics.canopy import (
-    apparent_mass,
-    apparent_mass_slope,
-    included_mass,
-    included_mass_slope,
-    inlet_diameter,
-    projected_diameter,
-)
+from ..physics.canopy import inlet_diameter, projected_diameter
+from .model import OpeningModel
+from .results import OpeningHistory
+from .schedule import InflationSchedule
+
+AREA_FRACTION_LIMIT = Limit(0.0, 1.0)
+NON_NEGATIVE = Limit(0.0, np.inf)
 
 #: Growth factor between the trial filling times that bracket the root.
 _SCAN_FACTOR = 1.5
@@ -50,7 +53,7 @@ class _Case:
     """Inputs of a batch of openings, flattened to 1-D, with derived constants."""
 
     def __init__(self, weight_lb, velocity_fps, sigma, porosity, canopy, gravity,
-                 flight_path_angle_deg, canopy_weight_lb, area_exponent):
+                 flight_path_angle_deg, canopy_weight_lb, area_exponent, start):
         n = weight_lb.size
         self.v0 = velocity_fps
         self.c = porosity
@@ -64,6 +67,8 @@ class _Case:
         self.line_length = canopy.line_length_ft
         self.drag_area = canopy.drag_area_ft2
         self.max_volume = canopy.max_volume_ft3
+        self.start_area_fraction, self.end_area_fraction, self.start_volume, self.start_drag_area = (
+            np.broadcast_to(value, (n,)) for value in start)
 
     def take(self, index):
         """The cases at ``index`` (an integer array), as a new _Case."""
@@ -82,14 +87,16 @@ class _Case:
 
 def _rates(case, T, v, gamma, t_f):
     """Time derivatives dv/dt, dgamma/dt, dV/dt and the eqn 1 terms at T."""
-    s = T**case.n
-    ds_dT = case.n * T ** (case.n - 1.0)
+    schedule = InflationSchedule(case.drag_area, case.diameter, t_f, case.n,
+                                 start_area_fraction=case.start_area_fraction,
+                                 end_area_fraction=case.end_area_fraction, start_drag_area_ft2=case.start_drag_area)
+    s = schedule.area_fraction(T)
     rho, D_o = case.density, case.diameter
-    added_mass = included_mass(rho, D_o, s) + apparent_mass(rho, D_o, s)
-    added_mass_rate = (included_mass_slope(rho, D_o, s) + apparent_mass_slope(rho, D_o, s)) * ds_dT / t_f
+    added_mass = schedule.air_mass_slugs(T, rho)
+    added_mass_rate = schedule.air_mass_rate_slugs_per_s(T, rho)
     solid_mass = case.payload_mass + case.canopy_mass
     total_mass = solid_mass + added_mass
-    drag = 0.5 * rho * case.drag_area * s * v**2
+    drag = 0.5 * rho * schedule.drag_area_ft2(T) * v**2
     dv_dt = (solid_mass * case.g * np.sin(gamma) - drag - added_mass_rate * v) / total_mass
     dgamma_dt = solid_mass * case.g * np.cos(gamma) / (total_mass * v)
     inflow = (1.0 + 2.2 * case.c * s - s) * v * np.pi * inlet_diameter(D_o, case.line_length, s) ** 2 / 4.0
@@ -107,7 +114,7 @@ def _integrate(case, t_f, steps, store=False):
     """RK4 in u = T^(1/2) from snatch to T = 1; the volume at T = 1, and the nodes."""
     u = np.linspace(0.0, 1.0, steps + 1)
     h = u[1] - u[0]
-    state = np.stack([case.v0.astype(float), case.gamma0.astype(float), np.zeros_like(t_f)])
+    state = np.stack([case.v0.astype(float), case.gamma0.astype(float), case.start_volume + np.zeros_like(t_f)])
     nodes = [state] if store else None
 
     def derivative(u_value, y):
@@ -138,7 +145,7 @@ def _filling_time(case, steps):
     n = case.v0.size
     inflow = _steady_inflow_integral(case)
     # The infinite-mass filling time; a finite mass fills later, within the scan.
-    estimate = case.max_volume / (case.v0 * np.where(inflow > 0.0, inflow, np.nan))
+    estimate = (case.max_volume - case.start_volume) / (case.v0 * np.where(inflow > 0.0, inflow, np.nan))
     trial = estimate[:, None] * _SCAN_FACTOR ** _SCAN_POWERS[None, :]
     repeated = case.take(np.repeat(np.arange(n), _SCAN_POWERS.size))
     volume, _ = _integrate(repeated, trial.ravel(), steps)
@@ -150,7 +157,7 @@ def _filling_time(case, steps):
     high = trial[rows, first]
     f_high = residual[rows, first]
     low = np.where(first > 0, trial[rows, np.maximum(first - 1, 0)], 0.0)
-    f_low = np.where(first > 0, residual[rows, np.maximum(first - 1, 0)], -case.max_volume)
+    f_low = np.where(first > 0, residual[rows, np.maximum(first - 1, 0)], case.start_volume - case.max_volume)
     t = np.full(n, np.nan)
     active = np.flatnonzero(fills)
     side = np.zeros(n, dtype=int)
@@ -171,80 +178,6 @@ def _filling_time(case, steps):
         done = (high[active] - low[active] <= 1e-10 * high[active]) | (np.abs(f) <= 1e-10 * case.max_volume[active])
         active = active[~done]
     return t
-
-
-def solve_numerical(weight_lb, velocity_fps, sigma, porosity, canopy, *, gravity=False,
-                    flight_path_angle_deg=0.0, canopy_weight_lb=0.0, area_exponent=1.0, steps=60,
-                    filling_time_s=None):
-    """Filling time and opening force from eqns 1 and 3 integrated directly.
-
-    Parameters
-    ----------
-    weight_lb, velocity_fps, sigma, porosity : numpy.ndarray
-        1-D arrays of one length: suspended weight [lb], snatch velocity
-        [ft/s], density ratio [-] and effective porosity [-].
-    canopy : Canopy
-        With 1-D arrays of the same length.
-    gravity : bool
-        Include gravity along the flight path (eqn 1 of the paper neglects it).
-    flight_path_angle_deg : float or array_like
-        Flight-path angle below the horizontal at snatch [deg], -90 to 90.
-    canopy_weight_lb : float or array_like
-        Weight of the canopy and lines W_p [lb]; 0 is the paper's W_p << W_s.
-    area_exponent : float or array_like
-        n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
-    steps : int
-        Runge-Kutta steps from snatch to full inflation (60 give the filling
-        time and the peak force to about 2e-4 of their converged values; the
-        clipped start of eqn 8 limits the order near T = 0).
-    filling_time_s : float or array_like, optional
-        Integrate with this t_f [s] instead of solving eqn 3 for it, for
-        example to follow another model's filling time with these mass terms.
-
-    Returns
-    -------
-    dict
-        ``filling_time_s``, ``peak_force_lbs``, ``peak_time_s`` (1-D arrays)
-        and ``history``, a factory that, given the output shape, returns the
-        history function of :class:`~jsbchute.opening.OpeningSolution`.
-    """
-    check_range("flight_path_angle_deg", flight_path_angle_deg, -90.0, 90.0, "deg")
-    check_range("canopy_weight_lb", canopy_weight_lb, 0.0, np.inf, "lb")
-    check_range("area_exponent", area_exponent, 1.0, 4.0)
-    steps = int(check_range("steps", steps, 20, 100000))
-    case = _Case(weight_lb, velocity_fps, sigma, porosity, canopy, gravity,
-                 flight_path_angle_deg, canopy_weight_lb, area_exponent)
-    if filling_time_s is None:
-        t_f = _filling_time(case, steps)
-    else:
-        t_f = np.broadcast_to(check_range("filling_time_s", filling_time_s, 0.0, np.inf, "s",
-                                          low_inclusive=False), case.v0.shape).astype(float)
-    filled = np.isfinite(t_f)
-    n = t_f.size
-    u_nodes = np.linspace(0.0, 1.0, steps + 1)
-    T_nodes = u_nodes**2
-    node_values = {key: np.full((n, steps + 1), np.nan) for key in
-                   ("velocity_fps", "force_lbs", "drag_lbs", "mass_rate_lbs", "inertia_lbs", "weight_lbs")}
-    index = np.flatnonzero(filled)
-    if index.size:
-        sub = case.take(index)
-        _, (_, states) = _integrate(sub, t_f[index], steps, store=True)
-        v, gamma = states[0], states[1]
-        column = sub.as_column()
-        dv_dt, dgamma_dt, _, terms = _rates(column, T_nodes, v, gamma, t_f[index, None])
-        tangential = column.g * np.sin(gamma) - dv_dt
-        normal = column.g * np.cos(gamma) - v * dgamma_dt
-        node_values["velocity_fps"][index] = v
-        node_values["force_lbs"][index] = column.payload_mass * np.hypot(tangential, normal)
-        for key in ("drag", "mass_rate", "inertia", "weight"):
-            node_values[f"{key}_lbs"][index] = terms[key]
-    peak_force, peak_T = _parabolic_peak(node_values["force_lbs"], u_nodes)
-    return {
-        "filling_time_s": t_f,
-        "peak_force_lbs": peak_force,
-        "peak_time_s": peak_T * t_f,
-        "history": _history_factory(T_nodes, node_values, t_f),
-    }
 
 
 def _parabolic_peak(values, u):
@@ -273,21 +206,120 @@ def _parabolic_peak(values, u):
     return peak, position
 
 
-def _history_factory(T_nodes, node_values, t_f):
-    """History function on any T grid, interpolated linearly between the nodes."""
-    from .closed import OpeningHistory
+class NumericalModel(OpeningModel):
+    """Eqns 1 and 3 integrated directly, with the exact inlet diameter and air masses.
 
-    def factory(shape):
-        def history(T):
-            position = np.clip(np.searchsorted(T_nodes, T, side="right") - 1, 0, T_nodes.size - 2)
-            weight = (T - T_nodes[position]) / (T_nodes[position + 1] - T_nodes[position])
-            interpolated = {
-                key: (value[:, position] * (1.0 - weight) + value[:, position + 1] * weight).reshape(shape + T.shape)
-                for key, value in node_values.items()
-            }
-            t = t_f.reshape(shape)[..., None]
-            return OpeningHistory(T=np.broadcast_to(T, shape + T.shape), time_s=T * t, **interpolated)
+    Options of :meth:`solve`: gravity along the path, the canopy's weight, the
+    area growth, the steps, a given t_f, and a start from a reefed state.
+    """
 
-        return history
+    name = "numerical"
+    description = "eqns 1 and 3 integrated directly"
+    options = ("gravity", "flight_path_angle_deg", "canopy_weight_lb", "area_exponent", "steps", "filling_time_s",
+               "start_area_fraction", "end_area_fraction", "start_volume_ft3", "start_drag_area_ft2")
 
-    return factory
+    def solve(self, conditions, *, gravity=False, flight_path_angle_deg=0.0, canopy_weight_lb=0.0,
+              area_exponent=1.0, steps=60, filling_time_s=None, start_area_fraction=0.0, end_area_fraction=1.0,
+              start_volume_ft3=0.0, start_drag_area_ft2=0.0):
+        """Filling time and opening force from eqns 1 and 3 integrated directly.
+
+        Parameters
+        ----------
+        conditions : OpeningConditions
+            The snatch conditions (1-D arrays of one length).
+        gravity : bool
+            Include gravity along the flight path (eqn 1 of the paper neglects it).
+        flight_path_angle_deg : float or array_like
+            Flight-path angle below the horizontal at snatch [deg], -90 to 90.
+        canopy_weight_lb : float or array_like
+            Weight of the canopy and lines W_p [lb]; 0 is the paper's W_p << W_s.
+        area_exponent : float or array_like
+            n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
+        steps : int
+            Runge-Kutta steps from snatch to full inflation (60 give the filling
+            time and the peak force to about 2e-4 of their converged values; the
+            clipped start of eqn 8 limits the order near T = 0).
+        filling_time_s : float or array_like, optional
+            Integrate with this t_f [s] instead of solving eqn 3 for it, for
+            example to follow another model's filling time with these mass terms.
+        start_area_fraction, end_area_fraction : float or array_like
+            Projected-area fraction of the full canopy at snatch and at full
+            inflation [-], 0 to 1: 0 and 1 open the closed canopy fully; a
+            reefed stage (a ``canopy`` of the reefed drag area and D_pmax) ends
+            at its reefed fraction; a disreef starts there.
+        start_volume_ft3 : float or array_like
+            Canopy volume at snatch [ft^3], below the canopy's V_max: 0 for a
+            closed canopy, the reefed V_max for a disreef.
+        start_drag_area_ft2 : float or array_like
+            Drag area at snatch [ft^2]: 0, or the reefed drag area for a disreef.
+
+        Notes
+        -----
+        A disreef (a start from an open, reefed canopy) goes beyond the paper,
+        whose opening starts from a closed canopy: eqns 1 and 3 are integrated
+        from the reefed volume, area and air mass, with the inflow of eqn 5 at
+        the growing area fraction. With a nil reefed state it is the opening
+        of the closed canopy.
+
+        Returns
+        -------
+        dict
+            ``filling_time_s`` [s], ``peak_force_lbs`` [lb], ``peak_time_s`` [s]
+            (1-D arrays) and ``nodes``, the history at the integration nodes.
+        """
+        check_range("flight_path_angle_deg", flight_path_angle_deg, -90.0, 90.0, "deg")
+        check_range("canopy_weight_lb", canopy_weight_lb, 0.0, np.inf, "lb")
+        check_range("area_exponent", area_exponent, 1.0, 4.0)
+        steps = int(check_range("steps", steps, 20, 100000))
+        c = conditions
+        start = (AREA_FRACTION_LIMIT.check("start_area_fraction", start_area_fraction),
+                 AREA_FRACTION_LIMIT.check("end_area_fraction", end_area_fraction),
+                 NON_NEGATIVE.check("start_volume_ft3", start_volume_ft3),
+                 NON_NEGATIVE.check("start_drag_area_ft2", start_drag_area_ft2))
+        if np.any(start[1] <= start[0]):
+            raise InputError("end_area_fraction must exceed start_area_fraction: the canopy grows")
+        if np.any(start[2] >= c.canopy.max_volume_ft3):
+            raise InputError("start_volume_ft3 must be below the canopy's V_max (the volume it fills to)")
+        case = _Case(c.weight_lb, c.velocity_fps, c.sigma, c.porosity, c.canopy, gravity,
+                     flight_path_angle_deg, canopy_weight_lb, area_exponent, start)
+        if filling_time_s is None:
+            t_f = _filling_time(case, steps)
+        else:
+            t_f = np.broadcast_to(check_range("filling_time_s", filling_time_s, 0.0, np.inf, "s",
+                                              low_inclusive=False), case.v0.shape).astype(float)
+        filled = np.isfinite(t_f)
+        n = t_f.size
+        u_nodes = np.linspace(0.0, 1.0, steps + 1)
+        T_nodes = u_nodes**2
+        node_values = {key: np.full((n, steps + 1), np.nan) for key in
+                       ("velocity_fps", "force_lbs", "drag_lbs", "mass_rate_lbs", "inertia_lbs", "weight_lbs")}
+        index = np.flatnonzero(filled)
+        if index.size:
+            sub = case.take(index)
+            _, (_, states) = _integrate(sub, t_f[index], steps, store=True)
+            v, gamma = states[0], states[1]
+            column = sub.as_column()
+            dv_dt, dgamma_dt, _, terms = _rates(column, T_nodes, v, gamma, t_f[index, None])
+            tangential = column.g * np.sin(gamma) - dv_dt
+            normal = column.g * np.cos(gamma) - v * dgamma_dt
+            node_values["velocity_fps"][index] = v
+            node_values["force_lbs"][index] = column.payload_mass * np.hypot(tangential, normal)
+            for key in ("drag", "mass_rate", "inertia", "weight"):
+                node_values[f"{key}_lbs"][index] = terms[key]
+        peak_force, peak_T = _parabolic_peak(node_values["force_lbs"], u_nodes)
+        nodes = OpeningHistory(T=T_nodes, time_s=T_nodes * t_f[:, None], **node_values)
+        return {"filling_time_s": t_f, "peak_force_lbs": peak_force, "peak_time_s": peak_T * t_f, "nodes": nodes}
+
+    def history(self, solution, T):
+        """The history at ``T`` [-], interpolated linearly between the integration nodes."""
+        T = np.asarray(T, dtype=float)
+        nodes = solution.nodes
+        T_nodes = nodes.T
+        position = np.clip(np.searchsorted(T_nodes, T, side="right") - 1, 0, T_nodes.size - 2)
+        weight = (T - T_nodes[position]) / (T_nodes[position + 1] - T_nodes[position])
+        interpolated = {
+            key: getattr(nodes, key)[..., position] * (1.0 - weight) + getattr(nodes, key)[..., position + 1] * weight
+            for key in ("velocity_fps", "force_lbs", "drag_lbs", "mass_rate_lbs", "inertia_lbs", "weight_lbs")
+        }
+        t_f = solution.filling_time_s[..., None]
+        return OpeningHistory(T=np.broadcast_to(T, t_f.shape[:-1] + T.shape), time_s=T * t_f, **interpolated)
