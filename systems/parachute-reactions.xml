@@ -15,10 +15,19 @@
     path angle below the horizontal, sin(gamma) = (v_down - wind_down) / v.
   - parachute-normal (LOCAL frame, direction written by jsbchute): the air mass's
     share of the acceleration across the path, m_air M_b g cos(gamma) / (M_b + m_air).
+
+  JSBSim publishes only the sum of all external reactions (forces/fb*-external-lbs),
+  so each function also copies its value to external_reactions/NAME/magnitude-lbs:
+  jsbchute rebuilds the parachute's own force on the payload from these, whatever
+  other external reactions the model has.
 -->
 <external_reactions>
+  <!-- Each force's magnitude [lb] as JSBSim last evaluated it (the functions' copyto). -->
+  <property value="0">external_reactions/parachute-drag/magnitude-lbs</property>
+  <property value="0">external_reactions/parachute-mass/magnitude-lbs</property>
+  <property value="0">external_reactions/parachute-normal/magnitude-lbs</property>
   <force name="parachute-drag" frame="WIND">
-    <function>
+    <function copyto="external_reactions/parachute-drag/magnitude-lbs">
       <product>
         <property>aero/qbar-psf</property>
         <property>parachute/drag-area-ft2</property>
@@ -28,79 +37,95 @@
     <direction><x>-1</x><y>0</y><z>0</z></direction>
   </force>
   <force name="parachute-mass" frame="WIND">
-    <function>
-      <sum>
-        <product>
-          <property>parachute/air-mass-rate-slugs_sec</property>
-          <property>velocities/vt-fps</property>
-        </product>
-        <product>
-          <property>parachute/air-mass-slugs</property>
-          <quotient>
-            <difference>
-              <product>
-                <property>inertia/mass-slugs</property>
-                <property>accelerations/gravity-ft_sec2</property>
-                <quotient>
-                  <difference>
-                    <property>velocities/v-down-fps</property>
-                    <property>atmosphere/total-wind-down-fps</property>
-                  </difference>
-                  <property>velocities/vt-fps</property>
-                </quotient>
-              </product>
+    <function copyto="external_reactions/parachute-mass/magnitude-lbs">
+      <ifthen>
+        <!-- Zero without air mass (before snatch, after full inflation): not evaluated then. -->
+        <or>
+          <nq><property>parachute/air-mass-slugs</property><value>0</value></nq>
+          <nq><property>parachute/air-mass-rate-slugs_sec</property><value>0</value></nq>
+        </or>
+        <sum>
+          <product>
+            <property>parachute/air-mass-rate-slugs_sec</property>
+            <property>velocities/vt-fps</property>
+          </product>
+          <product>
+            <property>parachute/air-mass-slugs</property>
+            <quotient>
+              <difference>
+                <product>
+                  <property>inertia/mass-slugs</property>
+                  <property>accelerations/gravity-ft_sec2</property>
+                  <quotient>
+                    <difference>
+                      <property>velocities/v-down-fps</property>
+                      <property>atmosphere/total-wind-down-fps</property>
+                    </difference>
+                    <property>velocities/vt-fps</property>
+                  </quotient>
+                </product>
+                <sum>
+                  <property>forces/fwx-aero-lbs</property>
+                  <product>
+                    <property>aero/qbar-psf</property>
+                    <property>parachute/drag-area-ft2</property>
+                  </product>
+                  <product>
+                    <property>parachute/air-mass-rate-slugs_sec</property>
+                    <property>velocities/vt-fps</property>
+                  </product>
+                </sum>
+              </difference>
               <sum>
-                <property>forces/fwx-aero-lbs</property>
-                <product>
-                  <property>aero/qbar-psf</property>
-                  <property>parachute/drag-area-ft2</property>
-                </product>
-                <product>
-                  <property>parachute/air-mass-rate-slugs_sec</property>
-                  <property>velocities/vt-fps</property>
-                </product>
+                <property>inertia/mass-slugs</property>
+                <property>parachute/air-mass-slugs</property>
               </sum>
-            </difference>
-            <sum>
-              <property>inertia/mass-slugs</property>
-              <property>parachute/air-mass-slugs</property>
-            </sum>
-          </quotient>
-        </product>
-      </sum>
+            </quotient>
+          </product>
+        </sum>
+        <value>0</value>
+      </ifthen>
     </function>
     <location unit="IN"><x>0</x><y>0</y><z>0</z></location>
     <direction><x>-1</x><y>0</y><z>0</z></direction>
   </force>
   <force name="parachute-normal" frame="LOCAL">
-    <function>
-      <quotient>
-        <product>
-          <property>parachute/air-mass-slugs</property>
-          <property>inertia/mass-slugs</property>
-          <property>accelerations/gravity-ft_sec2</property>
-          <pow>
-            <difference>
-              <value>1.0</value>
-              <pow>
-                <quotient>
-                  <difference>
-                    <property>velocities/v-down-fps</property>
-                    <property>atmosphere/total-wind-down-fps</property>
-                  </difference>
-                  <property>velocities/vt-fps</property>
-                </quotient>
-                <value>2.0</value>
-              </pow>
-            </difference>
-            <value>0.5</value>
-          </pow>
-        </product>
-        <sum>
-          <property>inertia/mass-slugs</property>
-          <property>parachute/air-mass-slugs</property>
-        </sum>
-      </quotient>
+    <function copyto="external_reactions/parachute-normal/magnitude-lbs">
+      <ifthen>
+        <!-- Zero without air mass (before snatch, after full inflation): not evaluated then. -->
+        <or>
+          <nq><property>parachute/air-mass-slugs</property><value>0</value></nq>
+          <nq><property>parachute/air-mass-rate-slugs_sec</property><value>0</value></nq>
+        </or>
+        <quotient>
+          <product>
+            <property>parachute/air-mass-slugs</property>
+            <property>inertia/mass-slugs</property>
+            <property>accelerations/gravity-ft_sec2</property>
+            <pow>
+              <difference>
+                <value>1.0</value>
+                <pow>
+                  <quotient>
+                    <difference>
+                      <property>velocities/v-down-fps</property>
+                      <property>atmosphere/total-wind-down-fps</property>
+                    </difference>
+                    <property>velocities/vt-fps</property>
+                  </quotient>
+                  <value>2.0</value>
+                </pow>
+              </difference>
+              <value>0.5</value>
+            </pow>
+          </product>
+          <sum>
+            <property>inertia/mass-slugs</property>
+            <property>parachute/air-mass-slugs</property>
+          </sum>
+        </quotient>
+        <value>0</value>
+      </ifthen>
     </function>
     <location unit="IN"><x>0</x><y>0</y><z>0</z></location>
     <direction><x>0</x><y>0</y><z>-1</z></direction>
