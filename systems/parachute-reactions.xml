@@ -102,20 +102,24 @@
             <property>parachute/air-mass-slugs</property>
             <property>inertia/mass-slugs</property>
             <property>accelerations/gravity-ft_sec2</property>
+            <!-- cos(gamma); max() keeps rounding on a vertical path from a root of a negative number. -->
             <pow>
-              <difference>
-                <value>1.0</value>
-                <pow>
-                  <quotient>
-                    <difference>
-                      <property>velocities/v-down-fps</property>
-                      <property>atmosphere/total-wind-down-fps</property>
-                    </difference>
-                    <property>velocities/vt-fps</property>
-                  </quotient>
-                  <value>2.0</value>
-                </pow>
-              </difference>
+              <max>
+                <value>0.0</value>
+                <difference>
+                  <value>1.0</value>
+                  <pow>
+                    <quotient>
+                      <difference>
+                        <property>velocities/v-down-fps</property>
+                        <property>atmosphere/total-wind-down-fps</property>
+                      </difference>
+                      <property>velocities/vt-fps</property>
+                    </quotient>
+                    <value>2.0</value>
+                  </pow>
+                </difference>
+              </max>
               <value>0.5</value>
             </pow>
           </product>
