@@ -5,14 +5,16 @@ on one line of stderr with exit status 2.
 """
 
 import argparse
+import importlib.metadata
 import json
+import os
 import sys
 from pathlib import Path
 
 from . import commands
 from .errors import DropError, InputError
 from .opening import THEORIES
-from .output.tables import summary_json
+from .output.tables import json_text, summary_json
 from .output.text import (
     carp_summary,
     compare_summary,
@@ -37,6 +39,21 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _version():
+    """The installed package's version, as ``jsbchute --version`` prints it."""
+    try:
+        return importlib.metadata.version("jsbchute")
+    except importlib.metadata.PackageNotFoundError:
+        return "unknown (jsbchute is not installed; run from a source tree)"
+
+
+def _output_name(text):
+    """An --output folder name: refused when empty (it would silently be the current folder)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("the folder name is empty; give a folder for the outputs")
+    return text
 
 
 def _opening_parser(subparsers):
@@ -101,7 +118,7 @@ def _run_opening(args):
         sigma=args.sigma, cd=args.cd, max_diameter_ratio=args.max_diameter_ratio,
         line_length_ft=None if args.line_length is None else to_default_unit(args.line_length, "length", "line_length"),
         solver=args.solver)
-    print(json.dumps(record, indent=2) if args.json else opening_summary(record))
+    print(json_text(record) if args.json else opening_summary(record))
     return 0
 
 
@@ -130,30 +147,45 @@ def _drop_parser(subparsers):
     parser.add_argument("--model", help="model under aircraft/, e.g. flat28-200lb (instead of a script)")
     parser.add_argument("--altitude", help="release altitude (ft, or with a unit)")
     parser.add_argument("--velocity", help="release airspeed (ft/s, or with a unit)")
-    parser.add_argument("--heading", type=float, default=0.0, help="release heading [deg] (default 0, north)")
-    parser.add_argument("--deploy-delay", type=float, default=1.0, help="deployment after release [s] (default 1)")
+    parser.add_argument("--heading", type=float, help="with --model: release heading [deg] (default 0, north)")
+    parser.add_argument("--deploy-delay", type=float,
+                        help="with --model: deployment after release [s] (default 1)")
     parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="opening model for the filling time at snatch (default closed)")
-    parser.add_argument("--output", help="folder for the outputs (default ./jsbchute-output/NAME)")
+    parser.add_argument("--output", type=_output_name, help="folder for the outputs (default ./jsbchute-output/NAME)")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     parser.add_argument("--no-plot", action="store_true", help="do not write drop.png")
     parser.set_defaults(run=_run_drop)
 
 
 def _run_drop(args):
-    if args.model and args.script:
+    # An empty name is a name given (and refused), not the demo.
+    if args.model is not None and args.script is not None:
         raise InputError("give either a run script or --model, not both")
+    if args.script is not None and not args.script.strip():
+        raise InputError("the run script's name is empty; give a JSBSim run script, or none for the demo")
+    if args.model is not None and not args.model.strip():
+        raise InputError("--model is empty; give a model under aircraft/, e.g. flat28-200lb")
+    release_flags = {"--altitude": args.altitude, "--velocity": args.velocity, "--heading": args.heading,
+                     "--deploy-delay": args.deploy_delay}
+    given = [flag for flag, value in release_flags.items() if value is not None]
+    if args.model is None and given:
+        raise InputError(f"{' and '.join(given)} {'go' if len(given) > 1 else 'goes'} with --model; "
+                         "a run script sets its own release and deployment")
     try:
-        if args.model:
+        if args.model is not None:
             missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
                        if value is None]
             if missing:
                 raise InputError(f"--model needs {' and '.join(missing)}")
-            name = f"{args.model}-{args.altitude}-{args.velocity}".replace(" ", "")
+            altitude_ft = to_default_unit(args.altitude, "length", "altitude")
+            velocity_fps = to_default_unit(args.velocity, "velocity", "velocity")
+            name = f"{args.model}-{altitude_ft:g}-{velocity_fps:g}"
+            release = {key: value for key, value in (("heading_deg", args.heading),
+                                                     ("deploy_delay_s", args.deploy_delay)) if value is not None}
             result, paths = commands.drop_model(
-                args.model, to_default_unit(args.altitude, "length", "altitude"),
-                to_default_unit(args.velocity, "velocity", "velocity"), args.output or DEFAULT_OUTPUT_ROOT / name,
-                args.heading, args.deploy_delay, args.solver, plot=not args.no_plot)
+                args.model, altitude_ft, velocity_fps, args.output or DEFAULT_OUTPUT_ROOT / name,
+                solver=args.solver, plot=not args.no_plot, **release)
         else:
             script = args.script or "scripts/demo.xml"
             result, paths = commands.drop(script, args.output or DEFAULT_OUTPUT_ROOT / Path(script).stem, args.solver,
@@ -178,10 +210,11 @@ def _velocities(text):
     """--velocities START:STOP:STEP [ft/s], or None for the command's default."""
     if text is None:
         return None
-    parts = text.split(":")
-    if len(parts) != 3:
-        raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10")
-    return velocity_range(*_numbers(",".join(parts), "velocities"))
+    try:
+        start, stop, step = (float(part) for part in text.split(":"))
+    except ValueError:
+        raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10") from None
+    return velocity_range(start, stop, step)
 
 
 def _study_parsers(subparsers):
@@ -189,14 +222,15 @@ def _study_parsers(subparsers):
         "validate", help="the model at every one of the 76 field drops: errors, Figs 3-8, report",
         description="Score the paper's calculated values and this project's solvers and porosity choices "
         "against every measured drop of Tables I-III; write CSV, plots in the manner of Figs 3-8 and a report.")
-    validate.add_argument("--output", default="jsbchute-output/validate", help="output folder")
+    validate.add_argument("--output", type=_output_name, default="jsbchute-output/validate", help="output folder")
     validate.set_defaults(run=_run_validate)
 
     altitude = subparsers.add_parser(
         "altitude-study", help="peak force and filling time against snatch velocity by altitude (Figs 9-11)",
         description="Peak force and filling time against snatch velocity for each weight at several altitudes, "
         "closed form (default) or through JSBSim drops (--trajectory).")
-    altitude.add_argument("--output", default="jsbchute-output/altitude-study", help="output folder")
+    altitude.add_argument("--output", type=_output_name, default="jsbchute-output/altitude-study",
+                          help="output folder")
     altitude.add_argument("--weights", default="200,440,820", help="suspended weights [lb]: 200, 440, 820")
     altitude.add_argument("--altitudes", default="0,6000,13000,21000,30000", help="altitudes [ft]")
     altitude.add_argument("--velocities", help="START:STOP:STEP [ft/s] (default 150:500:10; 150:500:25 "
@@ -208,7 +242,8 @@ def _study_parsers(subparsers):
         "sensitivity", help="section 9: D_pmax, C_D and porosity variations",
         description="Section 9 reproduced: D_pmax 0.70 to 0.68 D_o, C_D 0.7 to 0.8, Table IV against "
         "Table V porosity, on the force and the filling time across snatch velocity.")
-    sensitivity.add_argument("--output", default="jsbchute-output/sensitivity", help="output folder")
+    sensitivity.add_argument("--output", type=_output_name, default="jsbchute-output/sensitivity",
+                             help="output folder")
     sensitivity.add_argument("--velocities", help="START:STOP:STEP [ft/s] (default 200:450:10)")
     sensitivity.set_defaults(run=_run_sensitivity)
 
@@ -216,7 +251,7 @@ def _study_parsers(subparsers):
         "compare", help="this theory against instant full drag and drag-area ramps, at the 76 drops",
         description="Peak force and its time from this theory, full drag at snatch, a drag area ramped over "
         "--ramp-time, and a ramp over the theory's t_f, against the measured drops.")
-    compare.add_argument("--output", default="jsbchute-output/compare", help="output folder")
+    compare.add_argument("--output", type=_output_name, default="jsbchute-output/compare", help="output folder")
     compare.add_argument("--ramp-time", type=float, default=1.0, help="ramp time of method (c) [s] (default 1)")
     compare.set_defaults(run=_run_compare)
 
@@ -274,8 +309,6 @@ def _run_validate(args):
 def _run_altitude_study(args):
     weights = _numbers(args.weights, "weights")
     altitudes = _numbers(args.altitudes, "altitudes")
-    if not altitudes:
-        raise InputError("--altitudes is empty; give altitudes in ft separated by commas")
     _, paths = commands.altitude_study(args.output, weights, altitudes, _velocities(args.velocities), args.trajectory)
     _report_paths(paths)
     return 0
@@ -303,6 +336,7 @@ def build_parser():
     argparse.ArgumentParser
     """
     parser = _Parser(prog="jsbchute", description="Parachute opening dynamics for JSBSim trajectories.")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _opening_parser(subparsers)
     _tables_parser(subparsers)
@@ -323,14 +357,28 @@ def main(argv=None):
     Returns
     -------
     int
-        The exit status: 0, 1 for a CARP that did not converge, 2 for bad
-        input, 130 when interrupted.
+        The exit status: 0, 1 for a CARP that did not converge or an output
+        whose reader went away (``jsbchute tables | head -1``), 2 for bad input
+        or an output that cannot be written, 130 when interrupted.
     """
     args = build_parser().parse_args(argv)
     try:
-        return args.run(args)
+        status = args.run(args)
+        # Flushed here, so that a closed pipe is met inside this try.
+        sys.stdout.flush()
+        return status
+    except BrokenPipeError:
+        # As the Python documentation recommends: the reader is gone; send what
+        # is left to devnull so that the flush at exit does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     except InputError as error:
-        print(f"jsbchute {args.command}: error: {error}", file=sys.stderr)
+        # One line always, whatever a lower layer put in the message.
+        print(f"jsbchute {args.command}: error: {' '.join(str(error).split())}", file=sys.stderr)
+        return 2
+    except OSError as error:
+        print(f"jsbchute {args.command}: error: {error.strerror or error}"
+              + (f": {error.filename}" if error.filename else ""), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"jsbchute {args.command}: interrupted; the rows finished so far are in the output CSV",

@@ -17,8 +17,6 @@ Examples
 import csv
 from pathlib import Path
 
-import numpy as np
-
 from .coupling.drop import Drop
 from .coupling.scripts import jsbsim_root, list_models
 from .errors import DropError, InputError
@@ -27,6 +25,7 @@ from .mission.dispersion import MIN_IMPACTS, ellipse_outlines, impact_arrays, ou
 from .mission.montecarlo import finished_samples, run_montecarlo
 from .mission.scenario import Scenario, load_scenario
 from .opening import solve_opening
+from .opening.baselines import RAMP_TIME_LIMIT
 from .opening.batch import RESULT_COLUMNS, check_columns, solve_cases
 from .output.kml import write_kml
 from .output.plots import (
@@ -38,10 +37,9 @@ from .output.plots import (
     save_figure,
 )
 from .output.reports import compare_report, sensitivity_report, validation_report
-from .output.tables import RowWriter, prepare_output, write_json, write_outputs, write_rows
+from .output.tables import RowWriter, prepare_output, write_json, write_outputs, write_rows, write_text
 from .output.text import opening_record
 from .paper import FIGURES, TEST_WEIGHTS_LB
-from .physics.atmosphere import ALTITUDE_LIMIT
 from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
 from .physics.porosity import porosity_table
 from .studies import sweeps, validation
@@ -219,11 +217,11 @@ def drop_model(model, altitude_ft, velocity_fps, output, heading_deg=0.0, deploy
     DropError
         As :func:`drop`.
     """
-    output = Path(output)
     known = list_models()
     if model not in known:
         raise InputError(f"model {model!r} does not exist under {jsbsim_root() / 'aircraft'}; "
                          f"models: {', '.join(known)}")
+    output = prepare_output(output)
     level_release = Drop.from_options(model, altitude_ft, velocity_fps, heading_deg, deploy_delay_s,
                                 directory=output / "jsbsim", solver=solver)
     return _fly(level_release, output, plot)
@@ -259,8 +257,7 @@ def validate(output):
             figures.append(save_figure(plot_validation(weight, quantity, panels), directory / name))
     paths["figures"] = figures
     found = validation.findings(statistics)
-    paths["report"] = directory / "validation-report.md"
-    paths["report"].write_text(validation_report(found, statistics, figures))
+    paths["report"] = write_text(directory / "validation-report.md", validation_report(found, statistics, figures))
     return scored, found, paths
 
 
@@ -283,8 +280,8 @@ def altitude_study(output, weights=TEST_WEIGHTS_LB, altitudes=sweeps.DEFAULT_ALT
     altitudes : sequence of float
         Altitudes [ft].
     velocities : array_like, optional
-        Snatch velocities (with ``trajectory``, release airspeeds) [ft/s];
-        default 150 to 500 by 10 (by 25 with ``trajectory``).
+        Snatch velocities (with ``trajectory``, release airspeeds) [ft/s], 10 to
+        800, at most 2,000 of them; default 150 to 500 by 10 (by 25 with ``trajectory``).
     trajectory : bool
         Fly JSBSim drops of the flat28 models instead of the closed form.
     progress : bool
@@ -297,9 +294,9 @@ def altitude_study(output, weights=TEST_WEIGHTS_LB, altitudes=sweeps.DEFAULT_ALT
         [lb], filling times [s]) and the paths written (dict: ``csv``, ``plot``).
     """
     weights = sweeps.check_weights(weights)
-    ALTITUDE_LIMIT.check("altitude_ft", altitudes)
+    altitudes = sweeps.check_altitudes(altitudes)
     velocities = (sweeps.velocity_range(150.0, 500.0, 25.0 if trajectory else 10.0) if velocities is None
-                  else np.asarray(velocities, dtype=float))
+                  else sweeps.check_velocities(velocities))
     directory = prepare_output(output)
     name = "altitude-study-trajectory" if trajectory else "altitude-study"
     study = sweeps.trajectory_altitude_study if trajectory else sweeps.altitude_study
@@ -319,7 +316,7 @@ def sensitivity(output, velocities=None, progress=True):
     output : str or Path
         The folder written.
     velocities : array_like, optional
-        Snatch velocities [ft/s]; default 200 to 450 by 10.
+        Snatch velocities [ft/s], 10 to 800, at most 2,000 of them; default 200 to 450 by 10.
     progress : bool
         Show a progress bar.
 
@@ -330,7 +327,7 @@ def sensitivity(output, velocities=None, progress=True):
         :func:`~jsbchute.studies.sweeps.sensitivity_changes`) and the paths
         written (dict: ``csv``, ``changes``, ``figures`` (list), ``report``).
     """
-    velocities = sweeps.velocity_range(200.0, 450.0, 10.0) if velocities is None else np.asarray(velocities, dtype=float)
+    velocities = sweeps.velocity_range(200.0, 450.0, 10.0) if velocities is None else sweeps.check_velocities(velocities)
     directory = prepare_output(output)
     with RowWriter(directory / "sensitivity.csv", sweeps.SENSITIVITY_COLUMNS) as writer, \
             _progress(sweeps.sensitivity_sweeps(), "sensitivity", progress) as bar:
@@ -345,8 +342,7 @@ def sensitivity(output, velocities=None, progress=True):
         figure = plot_variations(velocities, series, f"Section 9 variations, {weight} lb at {altitude:,.0f} ft")
         figures.append(save_figure(figure, directory / f"sensitivity-{weight}lb-{altitude:.0f}ft.png"))
     paths["figures"] = figures
-    paths["report"] = directory / "sensitivity-report.md"
-    paths["report"].write_text(sensitivity_report(changes, figures))
+    paths["report"] = write_text(directory / "sensitivity-report.md", sensitivity_report(changes, figures))
     return changes, paths
 
 
@@ -358,7 +354,7 @@ def compare(output, ramp_time_s=1.0):
     output : str or Path
         The folder written.
     ramp_time_s : float
-        Ramp time of the ramped drag area [s].
+        Ramp time of the ramped drag area [s], 0.001 to 600.
 
     Returns
     -------
@@ -367,6 +363,7 @@ def compare(output, ramp_time_s=1.0):
         :func:`~jsbchute.studies.sweeps.method_statistics`) and the paths
         written (dict: ``csv``, ``statistics``, ``plot``, ``report``).
     """
+    RAMP_TIME_LIMIT.check_number("ramp_time_s", ramp_time_s)  # before any file is written
     directory = prepare_output(output)
     with RowWriter(directory / "compare.csv", sweeps.COMPARE_COLUMNS) as writer:
         drops, forces = sweeps.compare_methods(writer, ramp_time_s)
@@ -374,8 +371,7 @@ def compare(output, ramp_time_s=1.0):
     paths = {"csv": writer.path,
              "statistics": write_rows(directory / "compare-statistics.csv", list(statistics[0]), statistics),
              "plot": save_figure(plot_method_comparison(drops.force_lbs, forces), directory / "compare.png")}
-    paths["report"] = directory / "compare-report.md"
-    paths["report"].write_text(compare_report(statistics, ramp_time_s, paths["plot"]))
+    paths["report"] = write_text(directory / "compare-report.md", compare_report(statistics, ramp_time_s, paths["plot"]))
     return statistics, paths
 
 

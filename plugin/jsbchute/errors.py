@@ -192,26 +192,3 @@ class Limit:
             raise InputError(f"{name} = {value!r} must be a number")
         return float(self.check(name, value))
 
-
-def check_range(name, value, low, high, unit="", low_inclusive=True, high_inclusive=True):
-    """Check ``value`` against a range declared on the spot (see :class:`Limit`).
-
-    Parameters
-    ----------
-    name : str
-        The input's name, for the message.
-    value : array_like of float
-        Values [in ``unit``].
-    low, high : float
-        Bounds [in ``unit``].
-    unit : str
-        Unit shown in messages.
-    low_inclusive, high_inclusive : bool
-        Whether the bounds are accepted.
-
-    Returns
-    -------
-    numpy.ndarray of float
-        ``value`` as a float array.
-    """
-    return Limit(low, high, unit, low_inclusive, high_inclusive).check(name, value)

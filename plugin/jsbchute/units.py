@@ -1,10 +1,14 @@
 """Quantities given with units ("90 kg", "1800 m", "75 m/s"), converted by Pint.
 
 A plain number is taken in the paper's and JSBSim's units (lb, ft, ft/s).
-A weight may be given as a mass (kg, lb) or as a force (N, lbf); a mass is
-taken at standard gravity, so that 1 lb of mass weighs 1 lbf.
+A quantity must have the dimension of its kind: a length for an altitude or a
+diameter, a velocity for a velocity; a weight may be given as a force (N, lbf)
+or as a mass (kg, lb), a mass being taken at standard gravity, so that 1 lb of
+mass weighs 1 lbf. The range of a value is checked where it is used (the
+:class:`~jsbchute.errors.Limit` of its input), not here.
 """
 
+import re
 from functools import lru_cache
 
 from .errors import InputError
@@ -15,6 +19,13 @@ KINDS = {
     "length": ("ft", ("[length]",)),
     "velocity": ("ft/s", ("[length] / [time]",)),
 }
+
+# A number followed by a unit made of names, products, quotients and small
+# integer powers ("75 m/s", "90 kg", "1000 kg*m/s**2", "3 m s^-1"). Pint would
+# evaluate any arithmetic, and "10**10**10 m" would never finish.
+_NUMBER = r"[+-]?(?:\d+(?:_\d+)*\.?\d*(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?|inf|infinity|nan)"
+_FACTOR = r"[A-Za-z_]+(?:\s*(?:\*\*|\^)\s*[+-]?\d{1,2})?"
+_QUANTITY = re.compile(rf"\s*({_NUMBER})\s*({_FACTOR}(?:\s*[*/]\s*{_FACTOR}|\s+{_FACTOR})*)\s*", re.IGNORECASE)
 
 
 @lru_cache(maxsize=1)
@@ -45,7 +56,13 @@ def to_default_unit(text, kind, name):
     Returns
     -------
     float
-        The value in lbf, ft or ft/s.
+        The value in lbf, ft or ft/s (not checked against any range).
+
+    Raises
+    ------
+    InputError
+        If ``text`` is not a number, its unit is unknown, or it is not of the
+        dimension of ``kind``.
 
     Examples
     --------
@@ -55,26 +72,31 @@ def to_default_unit(text, kind, name):
     5905.5
     >>> to_default_unit("250", "velocity", "velocity")
     250.0
+    >>> to_default_unit("250 kg", "velocity", "velocity")
+    Traceback (most recent call last):
+    ...
+    jsbchute.errors.InputError: velocity = '250 kg' has dimension [mass]; accepted: a plain number in ft/s, or a length / time with its unit
     """
     unit, dimensions = KINDS[kind]
     try:
         return float(text)
     except ValueError:
         pass
+    names = " or ".join(dimension.replace("[", "").replace("]", "") for dimension in dimensions)
+    accepted = f"a plain number in {unit}, or a {names} with its unit"
+    match = _QUANTITY.fullmatch(str(text))
+    if match is None:
+        raise InputError(f"{name} = {text!r} is not a number nor a number with a unit; accepted: {accepted}")
     import pint
 
     ureg = registry()
     try:
-        quantity = ureg.Quantity(str(text))
-    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError, AttributeError, ValueError,
-            TypeError) as error:
-        raise InputError(f"{name} = {text!r}: unknown unit or not a number ({error})") from None
-    accepted = f"a plain number in {unit}, or a {' or '.join(d.strip('[]') for d in dimensions)} with its unit"
-    if not isinstance(quantity, ureg.Quantity):
-        raise InputError(f"{name} = {text!r} is not a quantity; accepted: {accepted}")
+        quantity = ureg.Quantity(float(match[1]), ureg.parse_units(match[2]))
+    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as error:
+        raise InputError(f"{name} = {text!r}: unknown unit ({error})") from None
     dimensionality = str(quantity.dimensionality)
-    if dimensionality == "[mass]":
-        return float((quantity * ureg.standard_gravity).to("lbf").magnitude)
     if not any(quantity.check(dimension) for dimension in dimensions):
         raise InputError(f"{name} = {text!r} has dimension {dimensionality}; accepted: {accepted}")
+    if quantity.check("[mass]"):
+        quantity = quantity * ureg.standard_gravity
     return float(quantity.to(unit).magnitude)

@@ -73,8 +73,8 @@ def test_tables_command(capsys):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--weight", "-5"], "weight_lb = -5 lb is outside the accepted range (0, inf) lb"),
-    (["--velocity", "fast"], "velocity = 'fast': unknown unit or not a number"),
+    (["--weight", "-5"], "weight_lb = -5 lb is outside the accepted range [1, 100000] lb"),
+    (["--velocity", "fast"], "velocity = 'fast' is not a number nor a number with a unit"),
     (["--porosity", "0.9"], "porosity = 0.9 is outside the accepted range [0, 0.454545)"),
     (["--altitude", "200000"], "altitude_ft = 200000 ft is outside the accepted range [-5000, 100000] ft"),
     (["--weight", "5 s"], "weight = '5 s' has dimension [time]"),

@@ -14,6 +14,7 @@ from jsbchute import (
     velocity_ratio,
 )
 from jsbchute.opening.closed import ADDED_MASS_CONSTANT, DRAG_CONSTANT, MASS_CONSTANT
+from jsbchute.opening.model import WEIGHT_LIMIT
 from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from jsbchute.physics.canopy import apparent_mass, included_mass
 from scipy.integrate import solve_ivp
@@ -65,20 +66,26 @@ def test_infinite_mass_limit(test_canopy):
 
     The reading notes give the limit as the drag rho (C_D S)_max T v_o^2 / 2 alone; eqn 13
     keeps its 22.5 term, the rate of the fitted air mass 11.25 T times v_o, which stays finite.
+    Approached at the heaviest accepted weight: to first order in 1/A, eqn 11 gives
+    1 - v/v_o <= (11.25 + B v_o / 4) / A, and the inertia of the added mass is at most
+    (11.25 + B v_o / 2) / A of the mass-rate term.
     """
     sigma, v0 = 0.8, 300.0
-    s = solve_opening(1e12, v0, test_canopy, 0.05, sigma=sigma)
+    s = solve_opening(WEIGHT_LIMIT.high, v0, test_canopy, 0.05, sigma=sigma)
+    first_order = (ADDED_MASS_CONSTANT + float(s.B) * v0 / 2) / float(s.A)
+    assert first_order < 0.02, "the heaviest accepted load is close to the limit"
     T = np.linspace(0.0, 1.0, 11)
     history = s.history(T)
-    np.testing.assert_allclose(history.velocity_fps, v0, rtol=1e-6)
+    np.testing.assert_allclose(history.velocity_fps, v0, rtol=first_order)
     # On the paper's scale 120 stands for 118.85, so its drag is 120/118.85 of rho/2 (C_D S) T v^2.
     scale = MASS_CONSTANT * SEA_LEVEL_DENSITY
     drag = 0.5 * SEA_LEVEL_DENSITY * sigma * test_canopy.drag_area_ft2 * T * v0**2 * DRAG_CONSTANT / scale
-    np.testing.assert_allclose(history.drag_lbs, drag, rtol=1e-6)
+    np.testing.assert_allclose(history.drag_lbs, drag, rtol=2 * first_order)  # drag goes with v^2
     # The fitted added mass is rho D_o^3 11.25 T / 118.85; its rate times v_o:
     mass_rate = SEA_LEVEL_DENSITY * sigma * 28.0**3 * ADDED_MASS_CONSTANT / scale / float(s.filling_time_s) * v0
-    np.testing.assert_allclose(history.mass_rate_lbs, mass_rate, rtol=1e-6)
-    np.testing.assert_allclose(history.force_lbs, drag + mass_rate, rtol=1e-6)
+    np.testing.assert_allclose(history.mass_rate_lbs, mass_rate, rtol=first_order)
+    # The drag's v^2 deficit plus the added mass's inertia.
+    np.testing.assert_allclose(history.force_lbs, drag + mass_rate, rtol=2 * first_order)
 
 
 def test_filling_time_satisfies_eqn_12(test_canopy):
@@ -173,8 +180,8 @@ def test_filling_time_rises_with_drag_coefficient_and_volume():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    ({"weight_lb": -5}, "weight_lb = -5 lb is outside the accepted range (0, inf) lb"),
-    ({"velocity_fps": 0}, "velocity_fps = 0 ft/s is outside the accepted range (0, inf) ft/s"),
+    ({"weight_lb": -5}, "weight_lb = -5 lb is outside the accepted range [1, 100000] lb"),
+    ({"velocity_fps": 0}, "velocity_fps = 0 ft/s is outside the accepted range [10, 800] ft/s"),
     ({"porosity": 0.5}, "porosity = 0.5 is outside the accepted range [0, 0.454545)"),
     ({"altitude_ft": 150000}, "altitude_ft = 150000 ft is outside the accepted range [-5000, 100000] ft"),
     ({"altitude_ft": None, "sigma": 2.0}, "sigma = 2 is outside the accepted range [0.0139, 1.1548]"),
@@ -190,7 +197,7 @@ def test_bad_input_names_parameter_value_and_range(kwargs, message, test_canopy)
 
 
 def test_bad_canopy():
-    with pytest.raises(InputError, match=r"diameter_ft = 0 ft is outside the accepted range \(0, inf\) ft"):
+    with pytest.raises(InputError, match=r"diameter_ft = 0 ft is outside the accepted range \[1, 200\] ft"):
         Canopy(0.0)
     with pytest.raises(InputError, match="max_diameter_ratio = 1.2"):
         Canopy(28.0, max_diameter_ratio=1.2)

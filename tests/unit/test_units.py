@@ -20,8 +20,9 @@ def test_conversions(text, kind, expected):
 
 @pytest.mark.parametrize("text, message", [
     ("90 furlongs_per_fortnight", "unknown unit"),
+    ("90 flurbs", "unknown unit"),
     ("5 s", "has dimension [time]"),
-    ("fast", "unknown unit or not a number"),
+    ("fast", "is not a number nor a number with a unit"),
 ])
 def test_bad_units(text, message):
     with pytest.raises(InputError, match=message.replace("[", r"\[").replace("]", r"\]")):

@@ -16,14 +16,14 @@ t_r the drag area is constant and the force falls with v^2).
 
 import numpy as np
 
-from ..errors import InputError, Limit
+from ..errors import InputError
 from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
-from .model import OpeningModel
+from .model import FILLING_TIME_LIMIT, OpeningModel
 from .results import OpeningHistory
 from .schedule import InflationSchedule
 
-#: Ramp times a trajectory tool would use [s].
-RAMP_TIME_LIMIT = Limit(0.0, 600.0, "s", low_inclusive=False)
+#: Ramp times [s]: a ramp is a filling time given, in the same range.
+RAMP_TIME_LIMIT = FILLING_TIME_LIMIT
 
 
 def instant_opening(weight_lb, velocity_fps, sigma, drag_area_ft2):
@@ -77,7 +77,8 @@ def ramped_opening(weight_lb, velocity_fps, sigma, drag_area_ft2, ramp_time_s):
     drag_area_ft2 : array_like
         Full drag area (C_D S)_max [ft^2].
     ramp_time_s : array_like
-        Time over which the drag area grows from zero [s].
+        Time over which the drag area grows from zero [s] (the model checks it
+        against :data:`RAMP_TIME_LIMIT`, 0.001 to 600 s).
 
     Returns
     -------

@@ -15,8 +15,23 @@ from ..physics.atmosphere import check_density_ratio, density_ratio
 from ..physics.canopy import Canopy
 from .schedule import InflationSchedule
 
-WEIGHT_LIMIT = Limit(0.0, np.inf, "lb", low_inclusive=False)
-VELOCITY_LIMIT = Limit(0.0, np.inf, "ft/s", low_inclusive=False)
+#: Suspended weight under one canopy [lb]: from a 1 lb sonde or small store to past
+#: the heaviest loads one canopy has carried (the Space Shuttle's boosters came down
+#: on three 136 ft mains, over 50,000 lb each; heavy-drop platforms ride on clusters).
+WEIGHT_LIMIT = Limit(1.0, 100000.0, "lb")
+#: Snatch velocity [ft/s]. The theory is incompressible: the paper tests it at
+#: 170-500 ft/s. Compressibility starts to matter above about Mach 0.3 (335 ft/s at
+#: sea level, 290 ft/s above 36,000 ft, where the stagnation density differs from the
+#: free stream's by 4.6 %; by 13 % at Mach 0.5), and results beyond are extrapolations.
+#: 800 ft/s still takes a store retarder deployed at 600 ft/s and keeps every opening
+#: subsonic, below Mach 0.83 even where sound is slowest in the accepted atmosphere
+#: (968 ft/s). At the other end the theory leaves gravity out, which is wrong near a
+#: loaded canopy's rate of descent (15-25 ft/s): 10 ft/s is the lowest accepted.
+VELOCITY_LIMIT = Limit(10.0, 800.0, "ft/s")
+#: A filling time given rather than predicted (a ramp's, or one the numerical model
+#: follows) [s]: from an opening all but instant, 1 ms, to ten minutes, far past any
+#: canopy's (the largest fill in seconds, their reefed stages in tens of seconds).
+FILLING_TIME_LIMIT = Limit(0.001, 600.0, "s")
 
 
 @dataclass(frozen=True)
@@ -53,9 +68,10 @@ class OpeningConditions:
         Parameters
         ----------
         weight_lb : array_like
-            Suspended weight [lb], > 0.
+            Suspended weight [lb], 1 to 100,000 (:data:`WEIGHT_LIMIT`).
         velocity_fps : array_like
-            Snatch velocity [ft/s], > 0.
+            Snatch velocity [ft/s], 10 to 800 (:data:`VELOCITY_LIMIT`; the theory is
+            incompressible, tested by the paper at 170-500 ft/s).
         canopy : Canopy
             May hold arrays.
         porosity : array_like or callable

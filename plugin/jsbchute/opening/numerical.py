@@ -34,15 +34,29 @@ drop writes.
 
 import numpy as np
 
-from ..errors import InputError, Limit, check_range
+from ..errors import InputError, Limit
 from ..physics.atmosphere import SEA_LEVEL_DENSITY, STANDARD_GRAVITY
 from ..physics.canopy import inlet_diameter, projected_diameter
-from .model import OpeningModel
+from .model import FILLING_TIME_LIMIT, WEIGHT_LIMIT, OpeningModel
 from .results import OpeningHistory
 from .schedule import InflationSchedule
 
+#: Projected-area fraction of the full canopy at snatch or at the end of a stage [-].
 AREA_FRACTION_LIMIT = Limit(0.0, 1.0)
-NON_NEGATIVE = Limit(0.0, np.inf)
+#: Flight-path angle below the horizontal at snatch [deg]: level to vertical, up or down.
+FLIGHT_PATH_LIMIT = Limit(-90.0, 90.0, "deg")
+#: Weight of the canopy and lines [lb]: none (the paper's W_p << W_s) up to the
+#: heaviest suspended weight.
+CANOPY_WEIGHT_LIMIT = Limit(0.0, WEIGHT_LIMIT.high, "lb")
+#: n in S_p / S_p,max = T^n [-]: the paper's linear growth to a quartic one.
+AREA_EXPONENT_LIMIT = Limit(1.0, 4.0)
+#: Runge-Kutta steps from snatch to full inflation: 20 resolve the peak, 10,000 are
+#: far past convergence (60 give 2e-4).
+STEPS_LIMIT = Limit(20, 10000)
+#: Canopy volume at snatch [ft^3]: at least nil (checked below V_max as well).
+START_VOLUME_LIMIT = Limit(0.0, np.inf, "ft^3", high_inclusive=False)
+#: Drag area at snatch [ft^2]: at least nil (checked at most the canopy's as well).
+START_DRAG_AREA_LIMIT = Limit(0.0, np.inf, "ft^2", high_inclusive=False)
 
 #: Growth factor between the trial filling times that bracket the root.
 _SCAN_FACTOR = 1.5
@@ -148,9 +162,13 @@ def _filling_time(case, steps):
     estimate = (case.max_volume - case.start_volume) / (case.v0 * np.where(inflow > 0.0, inflow, np.nan))
     trial = estimate[:, None] * _SCAN_FACTOR ** _SCAN_POWERS[None, :]
     repeated = case.take(np.repeat(np.arange(n), _SCAN_POWERS.size))
-    volume, _ = _integrate(repeated, trial.ravel(), steps)
+    # Where the air mass dwarfs the load (1 lb under a 200 ft canopy), the explicit
+    # steps of the longest trials are unstable and overflow: such a trial (or a
+    # guess below) is not a fill, and the case is found not to fill, as in closed.
+    with np.errstate(over="ignore", invalid="ignore"):
+        volume, _ = _integrate(repeated, trial.ravel(), steps)
     residual = volume.reshape(trial.shape) - case.max_volume[:, None]
-    positive = residual > 0.0
+    positive = np.isfinite(residual) & (residual > 0.0)
     fills = positive.any(axis=1)
     first = np.argmax(positive, axis=1)
     rows = np.arange(n)
@@ -166,7 +184,8 @@ def _filling_time(case, steps):
             break
         # Illinois variant of regula falsi: halve the weight of a stale end.
         guess = (low[active] * f_high[active] - high[active] * f_low[active]) / (f_high[active] - f_low[active])
-        value, _ = _integrate(case.take(active), guess, steps)
+        with np.errstate(over="ignore", invalid="ignore"):
+            value, _ = _integrate(case.take(active), guess, steps)
         f = value - case.max_volume[active]
         up = f > 0.0
         high[active] = np.where(up, guess, high[active])
@@ -206,6 +225,25 @@ def _parabolic_peak(values, u):
     return peak, position
 
 
+def _refuse_diverged(conditions, t_f, diverged, steps):
+    """Raise :class:`InputError` if the integration to full inflation diverged in a case.
+
+    With the filling time found it does not (its bracket was integrated stably);
+    with a filling time given far longer than the load takes to stop (1 lb under
+    200 ft for minutes, or climbing against gravity), the velocity reaches zero or
+    the explicit steps are unstable.
+    """
+    if not diverged.any():
+        return
+    k = np.flatnonzero(diverged)[0]
+    c = conditions
+    raise InputError(
+        f"eqns 1 and 3 cannot be integrated in {diverged.sum()} case(s) in {steps} steps, the first "
+        f"W = {c.weight_lb[k]:g} lb, D_o = {c.canopy.diameter_ft[k]:g} ft, v = {c.velocity_fps[k]:g} ft/s, "
+        f"t_f = {t_f[k]:g} s: the load stops before full inflation, or the steps are too coarse for it; "
+        f"give a shorter filling_time_s or more steps (at most {STEPS_LIMIT.high:g})")
+
+
 class NumericalModel(OpeningModel):
     """Eqns 1 and 3 integrated directly, with the exact inlet diameter and air masses.
 
@@ -232,15 +270,15 @@ class NumericalModel(OpeningModel):
         flight_path_angle_deg : float or array_like
             Flight-path angle below the horizontal at snatch [deg], -90 to 90.
         canopy_weight_lb : float or array_like
-            Weight of the canopy and lines W_p [lb]; 0 is the paper's W_p << W_s.
+            Weight of the canopy and lines W_p [lb], 0 to 100,000; 0 is the paper's W_p << W_s.
         area_exponent : float or array_like
             n in S_p / S_p,max = T^n, 1 to 4; 1 is the paper's linear growth.
         steps : int
-            Runge-Kutta steps from snatch to full inflation (60 give the filling
+            Runge-Kutta steps from snatch to full inflation, 20 to 10,000 (60 give the filling
             time and the peak force to about 2e-4 of their converged values; the
             clipped start of eqn 8 limits the order near T = 0).
         filling_time_s : float or array_like, optional
-            Integrate with this t_f [s] instead of solving eqn 3 for it, for
+            Integrate with this t_f [s], 0.001 to 600, instead of solving eqn 3 for it, for
             example to follow another model's filling time with these mass terms.
         start_area_fraction, end_area_fraction : float or array_like
             Projected-area fraction of the full canopy at snatch and at full
@@ -251,7 +289,7 @@ class NumericalModel(OpeningModel):
             Canopy volume at snatch [ft^3], below the canopy's V_max: 0 for a
             closed canopy, the reefed V_max for a disreef.
         start_drag_area_ft2 : float or array_like
-            Drag area at snatch [ft^2]: 0, or the reefed drag area for a disreef.
+            Drag area at snatch [ft^2], at most the canopy's: 0, or the reefed drag area for a disreef.
 
         Notes
         -----
@@ -267,26 +305,30 @@ class NumericalModel(OpeningModel):
             ``filling_time_s`` [s], ``peak_force_lbs`` [lb], ``peak_time_s`` [s]
             (1-D arrays) and ``nodes``, the history at the integration nodes.
         """
-        check_range("flight_path_angle_deg", flight_path_angle_deg, -90.0, 90.0, "deg")
-        check_range("canopy_weight_lb", canopy_weight_lb, 0.0, np.inf, "lb")
-        check_range("area_exponent", area_exponent, 1.0, 4.0)
-        steps = int(check_range("steps", steps, 20, 100000))
+        FLIGHT_PATH_LIMIT.check("flight_path_angle_deg", flight_path_angle_deg)
+        CANOPY_WEIGHT_LIMIT.check("canopy_weight_lb", canopy_weight_lb)
+        AREA_EXPONENT_LIMIT.check("area_exponent", area_exponent)
+        if not STEPS_LIMIT.check_number("steps", steps).is_integer():
+            raise InputError(f"steps = {steps!r} must be a whole number of Runge-Kutta steps")
+        steps = int(steps)
         c = conditions
         start = (AREA_FRACTION_LIMIT.check("start_area_fraction", start_area_fraction),
                  AREA_FRACTION_LIMIT.check("end_area_fraction", end_area_fraction),
-                 NON_NEGATIVE.check("start_volume_ft3", start_volume_ft3),
-                 NON_NEGATIVE.check("start_drag_area_ft2", start_drag_area_ft2))
+                 START_VOLUME_LIMIT.check("start_volume_ft3", start_volume_ft3),
+                 START_DRAG_AREA_LIMIT.check("start_drag_area_ft2", start_drag_area_ft2))
         if np.any(start[1] <= start[0]):
             raise InputError("end_area_fraction must exceed start_area_fraction: the canopy grows")
         if np.any(start[2] >= c.canopy.max_volume_ft3):
             raise InputError("start_volume_ft3 must be below the canopy's V_max (the volume it fills to)")
+        if np.any(start[3] > c.canopy.drag_area_ft2):
+            raise InputError("start_drag_area_ft2 must be at most the canopy's drag area (C_D S)_max")
         case = _Case(c.weight_lb, c.velocity_fps, c.sigma, c.porosity, c.canopy, gravity,
                      flight_path_angle_deg, canopy_weight_lb, area_exponent, start)
         if filling_time_s is None:
             t_f = _filling_time(case, steps)
         else:
-            t_f = np.broadcast_to(check_range("filling_time_s", filling_time_s, 0.0, np.inf, "s",
-                                              low_inclusive=False), case.v0.shape).astype(float)
+            t_f = np.broadcast_to(FILLING_TIME_LIMIT.check("filling_time_s", filling_time_s),
+                                  case.v0.shape).astype(float)
         filled = np.isfinite(t_f)
         n = t_f.size
         u_nodes = np.linspace(0.0, 1.0, steps + 1)
@@ -296,16 +338,19 @@ class NumericalModel(OpeningModel):
         index = np.flatnonzero(filled)
         if index.size:
             sub = case.take(index)
-            _, (_, states) = _integrate(sub, t_f[index], steps, store=True)
-            v, gamma = states[0], states[1]
-            column = sub.as_column()
-            dv_dt, dgamma_dt, _, terms = _rates(column, T_nodes, v, gamma, t_f[index, None])
-            tangential = column.g * np.sin(gamma) - dv_dt
-            normal = column.g * np.cos(gamma) - v * dgamma_dt
+            # A given t_f far too long for the load can make the steps unstable; refused below.
+            with np.errstate(over="ignore", invalid="ignore"):
+                _, (_, states) = _integrate(sub, t_f[index], steps, store=True)
+                v, gamma = states[0], states[1]
+                column = sub.as_column()
+                dv_dt, dgamma_dt, _, terms = _rates(column, T_nodes, v, gamma, t_f[index, None])
+                tangential = column.g * np.sin(gamma) - dv_dt
+                normal = column.g * np.cos(gamma) - v * dgamma_dt
             node_values["velocity_fps"][index] = v
             node_values["force_lbs"][index] = column.payload_mass * np.hypot(tangential, normal)
             for key in ("drag", "mass_rate", "inertia", "weight"):
                 node_values[f"{key}_lbs"][index] = terms[key]
+        _refuse_diverged(c, t_f, filled & ~np.isfinite(node_values["force_lbs"]).all(axis=1), steps)
         peak_force, peak_T = _parabolic_peak(node_values["force_lbs"], u_nodes)
         nodes = OpeningHistory(T=T_nodes, time_s=T_nodes * t_f[:, None], **node_values)
         return {"filling_time_s": t_f, "peak_force_lbs": peak_force, "peak_time_s": peak_T * t_f, "nodes": nodes}

@@ -3,6 +3,8 @@
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from .tables import cannot_write
+
 
 def write_kml(path, scenario_name, target_deg, release_deg, impacts, ellipses_deg):
     """Write the KML file of a Monte Carlo run.
@@ -27,6 +29,11 @@ def write_kml(path, scenario_name, target_deg, release_deg, impacts, ellipses_de
     -------
     Path
         ``path``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be written.
     """
     kml = ET.Element("kml", xmlns="http://www.opengis.net/kml/2.2")
     document = ET.SubElement(kml, "Document")
@@ -51,5 +58,8 @@ def write_kml(path, scenario_name, target_deg, release_deg, impacts, ellipses_de
         line = ET.SubElement(mark, "LineString")
         ET.SubElement(line, "coordinates").text = " ".join(f"{lon:.8f},{lat:.8f},0" for lat, lon in points)
     path = Path(path)
-    ET.ElementTree(kml).write(path, xml_declaration=True, encoding="utf-8")
+    try:
+        ET.ElementTree(kml).write(path, xml_declaration=True, encoding="utf-8")
+    except OSError as error:
+        raise cannot_write(path, error) from None
     return path

@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from ..errors import InputError
 from ..paper import FIGURES
 
 
@@ -21,9 +22,18 @@ def save_figure(figure, path, dpi=100):
     -------
     str or Path
         ``path``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be written (the figure is closed all the same).
     """
-    figure.savefig(path, dpi=dpi)
-    _pyplot().close(figure)
+    try:
+        figure.savefig(path, dpi=dpi)
+    except OSError as error:
+        raise InputError(f"cannot write {path}: {error.strerror or error}") from None
+    finally:
+        _pyplot().close(figure)
     return path
 
 
@@ -56,7 +66,8 @@ def plot_drop(result):
         if s.snatch_time_s is not None:
             axis.axvline(s.snatch_time_s, color="grey", lw=0.8, ls="--", label="snatch")
         axis.grid(alpha=0.3)
-    speed.legend(loc="upper right")
+    if s.snatch_time_s is not None:  # a legend with nothing to label warns
+        speed.legend(loc="upper right")
 
     opening = np.isin(h["phase"], ["deploying", "inflating"])
     if opening.any():

@@ -1,12 +1,45 @@
-"""CSV and JSON files: the writers the commands share, and a drop's output files."""
+"""CSV, JSON and text files: the writers the commands share, and a drop's output files.
+
+Every writer reports a file it cannot write (a folder in its place, a full
+disk, no permission) as one :class:`~jsbchute.errors.InputError` naming the
+file, and writes no NaN or inf: a value that is not finite is an empty CSV
+cell or a JSON null.
+"""
 
 import csv
 import json
 import math
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import InputError
 from .plots import plot_drop, save_figure
+
+
+def cannot_write(path, error):
+    """The error to raise for ``path`` when writing it failed with ``error``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file or folder.
+    error : OSError
+        What the system said.
+
+    Returns
+    -------
+    InputError
+        ``cannot write PATH: REASON`` (for example "No space left on device").
+    """
+    return InputError(f"cannot write {path}: {error.strerror or error}")
+
+
+def _cell(value, digits):
+    """A CSV cell: floats to ``digits`` significant digits, None and non-finite floats empty."""
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return ""
+    return f"{value:.{digits}g}" if isinstance(value, float) else value
 
 
 class RowWriter:
@@ -30,10 +63,10 @@ class RowWriter:
         try:
             self.handle = open(self.path, "a" if append else "w", newline="")  # noqa: SIM115 - closed by close()
         except OSError as error:
-            raise InputError(f"cannot write {self.path}: {error.strerror}") from None
+            raise cannot_write(self.path, error) from None
         self.writer = csv.DictWriter(self.handle, fieldnames=list(columns))
         if not append:
-            self.writer.writeheader()
+            self._guarded(self.writer.writeheader)
 
     def write(self, row):
         """Write one row and flush it to the file.
@@ -41,15 +74,30 @@ class RowWriter:
         Parameters
         ----------
         row : dict
-            Values by column (floats in the units of the column's name).
+            Values by column (floats in the units of the column's name; None,
+            NaN and inf are written as empty cells).
+
+        Raises
+        ------
+        InputError
+            If the file cannot take the row (a full disk).
         """
-        self.writer.writerow({key: "" if value is None else f"{value:.{self.digits}g}" if isinstance(value, float)
-                              else value for key, value in row.items()})
-        self.handle.flush()
+        self._guarded(self.writer.writerow, {key: _cell(value, self.digits) for key, value in row.items()})
+        self._guarded(self.handle.flush)
+
+    def _guarded(self, write, *args):
+        try:
+            write(*args)
+        except OSError as error:
+            raise cannot_write(self.path, error) from None
 
     def close(self):
-        """Close the file."""
-        self.handle.close()
+        """Close the file (what it could not write was reported already)."""
+        try:
+            self.handle.close()
+        except OSError:
+            # Closing flushes again; the failed write raised its InputError already.
+            pass
 
     def __enter__(self):
         return self
@@ -118,40 +166,93 @@ def json_ready(value):
     Parameters
     ----------
     value : object
-        Dicts, lists, tuples and scalars.
+        Dicts, lists, tuples, NumPy arrays and scalars.
 
     Returns
     -------
     object
-        The same structure (tuples become lists).
+        The same structure (tuples and arrays become lists, NumPy scalars Python ones).
+
+    Examples
+    --------
+    >>> json_ready({"t_f": float("nan"), "F": np.array([1.5, np.inf])})
+    {'t_f': None, 'F': [1.5, None]}
     """
     if isinstance(value, dict):
         return {key: json_ready(item) for key, item in value.items()}
-    if isinstance(value, (list, tuple)):
+    if isinstance(value, (list, tuple, np.ndarray)):
         return [json_ready(item) for item in value]
+    if isinstance(value, np.generic):
+        value = value.item()
     if isinstance(value, float) and not math.isfinite(value):
         return None
     return value
 
 
+def json_text(value):
+    """``value`` as indented JSON, valid JSON always (NaN and inf become null).
+
+    Parameters
+    ----------
+    value : object
+        What :func:`json_ready` takes.
+
+    Returns
+    -------
+    str
+    """
+    return json.dumps(json_ready(value), indent=2, allow_nan=False)
+
+
+def write_text(path, text):
+    """Write a text file, such as a report.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    text : str
+        Its content.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be written.
+    """
+    path = Path(path)
+    try:
+        path.write_text(text)
+    except OSError as error:
+        raise cannot_write(path, error) from None
+    return path
+
+
 def write_json(path, value):
-    """Write ``value`` as an indented JSON file.
+    """Write ``value`` as an indented JSON file (:func:`json_text`).
 
     Parameters
     ----------
     path : str or Path
         The file.
     value : object
-        Anything :func:`json.dumps` takes.
+        What :func:`json_ready` takes.
 
     Returns
     -------
     Path
         ``path``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be written.
     """
-    path = Path(path)
-    path.write_text(json.dumps(value, indent=2) + "\n")
-    return path
+    return write_text(path, json_text(value) + "\n")
 
 
 def write_outputs(result, directory, plot=True):
@@ -176,21 +277,20 @@ def write_outputs(result, directory, plot=True):
     InputError
         If ``directory`` cannot be written.
     """
-    directory = Path(directory)
+    directory = prepare_output(directory)
+    paths = {"history": directory / "history.csv", "summary": directory / "summary.json"}
     try:
-        directory.mkdir(parents=True, exist_ok=True)
-        paths = {"history": directory / "history.csv", "summary": directory / "summary.json"}
         with open(paths["history"], "w", newline="") as handle:
             writer = csv.writer(handle)
             columns = list(result.history)
             writer.writerow(columns)
             for row in zip(*(result.history[c] for c in columns)):
-                writer.writerow([f"{v:.9g}" if isinstance(v, float) else v for v in row])
-        write_json(paths["summary"], json_ready(result.summary.to_dict()))
-        if plot and len(result.history["time_s"]):
-            paths["plot"] = save_figure(plot_drop(result), directory / "drop.png", dpi=110)
+                writer.writerow([_cell(v, 9) for v in row])
     except OSError as error:
-        raise InputError(f"cannot write the outputs to {directory}: {error.strerror}") from None
+        raise cannot_write(paths["history"], error) from None
+    write_json(paths["summary"], result.summary.to_dict())
+    if plot and len(result.history["time_s"]):
+        paths["plot"] = save_figure(plot_drop(result), directory / "drop.png", dpi=110)
     return paths
 
 
@@ -207,4 +307,4 @@ def summary_json(result):
     str
         Indented JSON.
     """
-    return json.dumps(json_ready(result.summary.to_dict()), indent=2)
+    return json_text(result.summary.to_dict())

@@ -229,7 +229,7 @@ def markdown_row(row, columns, formats=None):
     Parameters
     ----------
     row : dict
-        Values by column; None is shown as ``-``.
+        Values by column; None, NaN and inf are shown as ``-``.
     columns : sequence of str
         The columns shown, in order.
     formats : dict, optional
@@ -243,8 +243,10 @@ def markdown_row(row, columns, formats=None):
     cells = []
     for column in columns:
         value = row.get(column)
-        cells.append("-" if value is None else format(value, formats.get(column, "")) if isinstance(
-            value, float) else str(value))
+        if value is None or (isinstance(value, float) and not np.isfinite(value)):
+            cells.append("-")
+        else:
+            cells.append(format(value, formats.get(column, "")) if isinstance(value, float) else str(value))
     return "| " + " | ".join(cells) + " |"
 
 
@@ -323,13 +325,16 @@ def sensitivity_summary(changes):
     Returns
     -------
     str
-        One Markdown bullet per claim, with the range of this project's force changes [%].
+        One Markdown bullet per claim, with the range of this project's force changes [%]
+        (over the openings that fill at the velocity compared).
     """
     lines = []
     for case, (words, _) in SECTION_9_CLAIMS.items():
-        forces = [r["force_change_percent"] for r in changes if r["case"] == case]
-        lines.append(f"* **{case}**: the paper, {words}; this project, {min(forces):+.1f} % to "
-                     f"{max(forces):+.1f} % over the weights and altitudes.")
+        forces = [r["force_change_percent"] for r in changes if r["case"] == case
+                  and np.isfinite(r["force_change_percent"])]
+        ours = (f"{min(forces):+.1f} % to {max(forces):+.1f} % over the weights and altitudes" if forces
+                else "none: at the velocity compared the canopy does not fill")
+        lines.append(f"* **{case}**: the paper, {words}; this project, {ours}.")
     return "\n".join(lines)
 
 

@@ -20,10 +20,17 @@ from ..errors import Limit
 #: canopy inflated to a hemisphere, D_max = 2 D_o / pi (section 3).
 HEMISPHERE_DIAMETER_RATIO = 2.0 / np.pi
 
-DIAMETER_LIMIT = Limit(0.0, np.inf, "ft", low_inclusive=False)
-CD_LIMIT = Limit(0.0, 3.0, low_inclusive=False)
-DIAMETER_RATIO_LIMIT = Limit(0.0, 1.0, low_inclusive=False)
-LINE_LENGTH_LIMIT = Limit(0.0, np.inf, "ft", low_inclusive=False)
+#: Nominal diameter D_o [ft]: from a 1 ft pilot canopy or store retarder to past the
+#: largest canopies flown (the Shuttle boosters' 136 ft mains, Ares I's 150 ft).
+DIAMETER_LIMIT = Limit(1.0, 200.0, "ft")
+#: Drag coefficient on S_o [-]: real canopies span 0.28-0.42 (guide surface), 0.3-0.5
+#: (ribbon), 0.75-0.9 (solid flat, conical, ringsail) to 1.5-1.8 (vortex ring).
+CD_LIMIT = Limit(0.2, 2.0)
+#: D_pmax / D_o [-]: inflated canopies reach 0.6-0.95 (0.67-0.70 for the solid flat);
+#: a reefed stage far less; 1 is a canopy spread to its flat diameter.
+DIAMETER_RATIO_LIMIT = Limit(0.1, 1.0)
+#: Suspension-line length L_s [ft]: real lines are 0.6-2 D_o, of the diameters above.
+LINE_LENGTH_LIMIT = Limit(0.5, 500.0, "ft")
 
 
 @dataclass(frozen=True)
@@ -33,16 +40,22 @@ class Canopy:
     Parameters
     ----------
     diameter_ft : float or array_like
-        Nominal diameter D_o [ft].
+        Nominal diameter D_o [ft], 1 to 200.
     cd : float or array_like
-        Drag coefficient C_D on the nominal area S_o = pi D_o^2 / 4 [-].
+        Drag coefficient C_D on the nominal area S_o = pi D_o^2 / 4 [-], 0.2 to 2.
     max_diameter_ratio : float or array_like
-        Maximum projected diameter over nominal diameter, D_pmax / D_o [-].
+        Maximum projected diameter over nominal diameter, D_pmax / D_o [-], 0.1 to 1.
         It sets the maximum volume of the continuity equation; the paper's
         Tables I and II were computed with 0.70.
     line_length_ft : float or array_like, optional
-        Suspension-line length L_s [ft]; defaults to ``diameter_ft``, the
-        paper's simplification for eqn 7.
+        Suspension-line length L_s [ft], 0.5 to 500; defaults to ``diameter_ft``,
+        the paper's simplification for eqn 7.
+
+    Raises
+    ------
+    InputError
+        If a value is outside its range (the ``*_LIMIT`` of this module, which
+        say why).
     """
 
     diameter_ft: object

@@ -11,9 +11,10 @@ import numpy as np
 from ..coupling.drop import Drop, Status
 from ..errors import DropError, InputError, Limit
 from ..opening import solve_opening
-from ..opening.baselines import instant_opening, ramped_opening
+from ..opening.baselines import RAMP_TIME_LIMIT, instant_opening, ramped_opening
+from ..opening.model import VELOCITY_LIMIT
 from ..paper import TEST_ALTITUDES_FT, TEST_CANOPY, TEST_WEIGHTS_LB
-from ..physics.atmosphere import density_ratio
+from ..physics.atmosphere import ALTITUDE_LIMIT, density_ratio
 from ..physics.canopy import Canopy
 from ..physics.porosity import TableIVPorosity, porosity_table
 from .validation import VARIANTS, WEIGHT_GROUPS, Drops, error_statistics, measured_curve, solve_at_drops
@@ -21,10 +22,11 @@ from .validation import VARIANTS, WEIGHT_GROUPS, Drops, error_statistics, measur
 DEFAULT_ALTITUDES_FT = (0.0, 6000.0, 13000.0, 21000.0, 30000.0)
 #: Lowest release of a trajectory study: the load must open before the ground (sea level).
 MIN_TRAJECTORY_RELEASE_FT = 300.0
-#: The first velocity and the step of a velocity sweep.
-SWEEP_LIMIT = Limit(0.0, np.inf, "ft/s", low_inclusive=False)
-#: The ramp time of the ramped drag area compared with the theory.
-RAMP_TIME_LIMIT = Limit(0.0, np.inf, "s", low_inclusive=False)
+#: The step of a velocity sweep [ft/s] (the points it makes are bounded by MAX_SWEEP_POINTS).
+SWEEP_STEP_LIMIT = Limit(0.0, np.inf, "ft/s", low_inclusive=False, high_inclusive=False)
+#: Most points of a velocity sweep: more than a plot can show, and the whole accepted
+#: velocity range at 0.5 ft/s.
+MAX_SWEEP_POINTS = 2000
 #: Points of the measured curves of the altitude-study plot.
 MEASURED_CURVE_POINTS = 60
 
@@ -35,29 +37,69 @@ def velocity_range(start, stop, step):
     Parameters
     ----------
     start, stop, step : float
-        First and last velocity and the step [ft/s]; 0 < start <= stop and step > 0.
+        First and last velocity and the step [ft/s]: start <= stop, both
+        snatch velocities the model accepts (10 to 800 ft/s), step > 0, and at
+        most :data:`MAX_SWEEP_POINTS` points.
 
     Returns
     -------
     numpy.ndarray
-        The velocities [ft/s].
+        The velocities [ft/s], none beyond ``stop``.
 
     Raises
     ------
     InputError
-        If the range is empty, naming the part that makes it so.
+        If the range is empty or too long, or a velocity is not accepted,
+        naming the part at fault.
+
+    Examples
+    --------
+    >>> velocity_range(150, 200, 20)
+    array([150., 170., 190.])
     """
+    sweep = f"velocity range {start:g}:{stop:g}:{step:g}"
     try:
-        SWEEP_LIMIT.check("START", start)
-        Limit(start, np.inf, "ft/s").check("STOP", stop)
-        SWEEP_LIMIT.check("STEP", step)
+        VELOCITY_LIMIT.check("START", start)
+        VELOCITY_LIMIT.check("STOP", stop)
+        SWEEP_STEP_LIMIT.check("STEP", step)
     except InputError as error:
-        raise InputError(f"velocity range {start:g}:{stop:g}:{step:g} is empty: {error}") from None
-    return np.arange(start, stop + 0.5 * step, step)
+        raise InputError(f"{sweep}: {error}") from None
+    if stop < start:
+        raise InputError(f"{sweep} is empty: STOP is below START")
+    # The relative slack keeps a STOP reached by the steps (150:500:10 ends at 500).
+    points = np.floor((stop - start) / step * (1.0 + 1e-12)) + 1
+    if points > MAX_SWEEP_POINTS:
+        raise InputError(f"{sweep} has {points:.3g} points; at most {MAX_SWEEP_POINTS} (take a larger STEP)")
+    return np.minimum(start + step * np.arange(int(points), dtype=float), float(stop))
+
+
+def check_velocities(velocities):
+    """Check the velocities of a sweep given as values: at least one, at most
+    :data:`MAX_SWEEP_POINTS`, each a snatch velocity the model accepts.
+
+    Parameters
+    ----------
+    velocities : array_like of float
+        Velocities [ft/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        The velocities [ft/s], 1-D.
+
+    Raises
+    ------
+    InputError
+        Naming what is wrong.
+    """
+    velocities = np.ravel(np.asarray(velocities, dtype=float))
+    if not 1 <= velocities.size <= MAX_SWEEP_POINTS:
+        raise InputError(f"a sweep of {velocities.size} velocities; give 1 to {MAX_SWEEP_POINTS}")
+    return VELOCITY_LIMIT.check("velocity_fps", velocities)
 
 
 def check_weights(weights):
-    """Check the weights of a study: each one of the test vehicles'.
+    """Check the weights of a study: each one of the test vehicles', once.
 
     Parameters
     ----------
@@ -72,13 +114,50 @@ def check_weights(weights):
     Raises
     ------
     InputError
-        Naming every weight that is not a test weight.
+        If there is none, naming every weight that is not a test weight, or
+        naming a repeated one.
     """
+    if len(weights) == 0:
+        raise InputError(f"no weight given; accepted: {WEIGHT_GROUPS.describe()}")
     unknown = [w for w in weights if WEIGHT_GROUPS.violated(w)]
-    if unknown or not weights:
-        raise InputError(f"weight group(s) {', '.join(f'{w:g}' for w in unknown) or 'none'} unknown; "
+    if unknown:
+        raise InputError(f"weight group(s) {', '.join(f'{w:g}' for w in unknown)} unknown; "
                          f"accepted: {WEIGHT_GROUPS.describe()}")
+    _refuse_repeats("weights", weights, "lb")
     return [int(w) for w in weights]
+
+
+def check_altitudes(altitudes):
+    """Check the altitudes of a study: at least one, each accepted once.
+
+    Parameters
+    ----------
+    altitudes : sequence of float
+        Altitudes [ft].
+
+    Returns
+    -------
+    list of float
+        The altitudes [ft].
+
+    Raises
+    ------
+    InputError
+        If there is none, one is outside :data:`~jsbchute.physics.atmosphere.ALTITUDE_LIMIT`
+        or one is repeated.
+    """
+    if len(altitudes) == 0:
+        raise InputError(f"no altitude given; give altitudes in ft within {ALTITUDE_LIMIT.describe()}")
+    ALTITUDE_LIMIT.check("altitude_ft", altitudes)
+    _refuse_repeats("altitudes", altitudes, "ft")
+    return [float(h) for h in altitudes]
+
+
+def _refuse_repeats(name, values, unit):
+    """Raise :class:`InputError` if a value of ``values`` comes twice (its curve would be drawn twice)."""
+    repeated = sorted({v for v in values if list(values).count(v) > 1})
+    if repeated:
+        raise InputError(f"{name} repeat {', '.join(f'{v:g}' for v in repeated)} {unit}; give each once")
 
 
 def measured_force_curves(weights):
@@ -329,7 +408,8 @@ def compare_methods(writer, ramp_time_s):
     writer : jsbchute.output.tables.RowWriter
         Takes each row of :data:`COMPARE_COLUMNS`.
     ramp_time_s : float
-        Ramp time of the ramped drag area [s].
+        Ramp time of the ramped drag area [s], within the ramp model's
+        :data:`~jsbchute.opening.baselines.RAMP_TIME_LIMIT` (0.001 to 600 s).
 
     Returns
     -------
