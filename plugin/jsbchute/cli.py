@@ -5,6 +5,7 @@ on one line of stderr with exit status 2.
 """
 
 import argparse
+import contextlib
 import importlib.metadata
 import json
 import os
@@ -14,6 +15,7 @@ from pathlib import Path
 from . import commands
 from .errors import DropError, InputError
 from .opening import THEORIES
+from .opening.model import VELOCITY_LIMIT, WEIGHT_LIMIT
 from .output.tables import json_text, summary_json
 from .output.text import (
     carp_summary,
@@ -25,7 +27,14 @@ from .output.text import (
     tables_report,
     validation_summary,
 )
-from .physics.canopy import HEMISPHERE_DIAMETER_RATIO
+from .physics.atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT
+from .physics.canopy import (
+    CD_LIMIT,
+    DIAMETER_LIMIT,
+    DIAMETER_RATIO_LIMIT,
+    HEMISPHERE_DIAMETER_RATIO,
+    LINE_LENGTH_LIMIT,
+)
 from .physics.porosity import POROSITY_TABLES
 from .studies.sweeps import velocity_range
 from .units import to_default_unit
@@ -49,6 +58,12 @@ def _version():
         return "unknown (jsbchute is not installed; run from a source tree)"
 
 
+def _stdout_to_stderr():
+    """Send what is printed on stdout meanwhile to stderr: JSBSim's default logger prints
+    its messages there, and stdout carries only what a command promises (its JSON, its summary)."""
+    return contextlib.redirect_stdout(sys.stderr)
+
+
 def _output_name(text):
     """An --output folder name: refused when empty (it would silently be the current folder)."""
     if not text.strip():
@@ -63,20 +78,21 @@ def _opening_parser(subparsers):
         description="Filling time and opening force from the 1972 linearised theory. Plain numbers are in lb, "
         "ft and ft/s; a value with a unit ('90 kg', '1800 m', '75 m/s') is converted.",
     )
-    parser.add_argument("--weight", help="suspended weight W (lb, or with a unit)")
+    parser.add_argument("--weight", help=f"suspended weight W (lb, or with a unit), {WEIGHT_LIMIT.describe()}")
     altitude = parser.add_mutually_exclusive_group()
-    altitude.add_argument("--altitude", help="snatch altitude (ft, or with a unit), -5,000 to 100,000 ft")
-    altitude.add_argument("--sigma", type=float, help="density ratio rho/rho_0 instead of the altitude")
-    parser.add_argument("--velocity", help="snatch velocity v_s (ft/s, or with a unit)")
-    parser.add_argument("--diameter", help="nominal canopy diameter D_o (ft, or with a unit)")
-    parser.add_argument("--cd", type=float, default=0.75, help="drag coefficient on S_o = pi D_o^2/4 (default 0.75)")
+    altitude.add_argument("--altitude", help=f"snatch altitude (ft, or with a unit), {ALTITUDE_LIMIT.describe()}")
+    altitude.add_argument("--sigma", type=float, help=f"density ratio rho/rho_0 instead of the altitude, {SIGMA_LIMIT.describe()}")
+    parser.add_argument("--velocity", help=f"snatch velocity v_s (ft/s, or with a unit), {VELOCITY_LIMIT.describe()} "
+                        "(the theory is incompressible: compressibility matters above about Mach 0.3)")
+    parser.add_argument("--diameter", help=f"nominal canopy diameter D_o (ft, or with a unit), {DIAMETER_LIMIT.describe()}")
+    parser.add_argument("--cd", type=float, default=0.75, help=f"drag coefficient on S_o = pi D_o^2/4, {CD_LIMIT.describe()} (default 0.75)")
     parser.add_argument(
         "--porosity",
         help="effective porosity c (0 to 1/2.2), or table-iv / table-v for the paper's values",
     )
     parser.add_argument("--max-diameter-ratio", type=float, default=HEMISPHERE_DIAMETER_RATIO,
-                        help="D_pmax/D_o (default 2/pi = 0.637, the theory's hemisphere)")
-    parser.add_argument("--line-length", help="suspension-line length L_s (ft, or with a unit; default D_o)")
+                        help=f"D_pmax/D_o, {DIAMETER_RATIO_LIMIT.describe()} (default 2/pi = 0.637, the theory's hemisphere)")
+    parser.add_argument("--line-length", help=f"suspension-line length L_s (ft, or with a unit; default D_o), {LINE_LENGTH_LIMIT.describe()}")
     parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="closed: the paper's eqns 10-13 (default); numerical: eqns 1 and 3 integrated")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
@@ -158,6 +174,25 @@ def _drop_parser(subparsers):
     parser.set_defaults(run=_run_drop)
 
 
+def _drop_of(args):
+    """The drop of ``args``: a model released level, or a run script (the demo by default)."""
+    if args.model is not None:
+        missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
+                   if value is None]
+        if missing:
+            raise InputError(f"--model needs {' and '.join(missing)}")
+        altitude_ft = to_default_unit(args.altitude, "length", "altitude")
+        velocity_fps = to_default_unit(args.velocity, "velocity", "velocity")
+        name = f"{args.model}-{altitude_ft:g}-{velocity_fps:g}"
+        release = {key: value for key, value in (("heading_deg", args.heading),
+                                                 ("deploy_delay_s", args.deploy_delay)) if value is not None}
+        return commands.drop_model(args.model, altitude_ft, velocity_fps, args.output or DEFAULT_OUTPUT_ROOT / name,
+                                   solver=args.solver, plot=not args.no_plot, **release)
+    script = args.script or "scripts/demo.xml"
+    return commands.drop(script, args.output or DEFAULT_OUTPUT_ROOT / Path(script).stem, args.solver,
+                         plot=not args.no_plot)
+
+
 def _run_drop(args):
     # An empty name is a name given (and refused), not the demo.
     if args.model is not None and args.script is not None:
@@ -173,23 +208,8 @@ def _run_drop(args):
         raise InputError(f"{' and '.join(given)} {'go' if len(given) > 1 else 'goes'} with --model; "
                          "a run script sets its own release and deployment")
     try:
-        if args.model is not None:
-            missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
-                       if value is None]
-            if missing:
-                raise InputError(f"--model needs {' and '.join(missing)}")
-            altitude_ft = to_default_unit(args.altitude, "length", "altitude")
-            velocity_fps = to_default_unit(args.velocity, "velocity", "velocity")
-            name = f"{args.model}-{altitude_ft:g}-{velocity_fps:g}"
-            release = {key: value for key, value in (("heading_deg", args.heading),
-                                                     ("deploy_delay_s", args.deploy_delay)) if value is not None}
-            result, paths = commands.drop_model(
-                args.model, altitude_ft, velocity_fps, args.output or DEFAULT_OUTPUT_ROOT / name,
-                solver=args.solver, plot=not args.no_plot, **release)
-        else:
-            script = args.script or "scripts/demo.xml"
-            result, paths = commands.drop(script, args.output or DEFAULT_OUTPUT_ROOT / Path(script).stem, args.solver,
-                                          plot=not args.no_plot)
+        with _stdout_to_stderr():
+            result, paths = _drop_of(args)
     except DropError as error:
         if error.paths:
             print(f"what was simulated is in {error.paths['history']}", file=sys.stderr)
@@ -309,7 +329,9 @@ def _run_validate(args):
 def _run_altitude_study(args):
     weights = _numbers(args.weights, "weights")
     altitudes = _numbers(args.altitudes, "altitudes")
-    _, paths = commands.altitude_study(args.output, weights, altitudes, _velocities(args.velocities), args.trajectory)
+    with _stdout_to_stderr():
+        _, paths = commands.altitude_study(args.output, weights, altitudes, _velocities(args.velocities),
+                                           args.trajectory)
     _report_paths(paths)
     return 0
 

@@ -59,9 +59,13 @@ def solve_opening(weight_lb, velocity_fps, canopy, porosity, *, sigma=None, alti
     Parameters
     ----------
     weight_lb : array_like
-        Suspended weight W [lb], > 0.
+        Suspended weight W [lb], 1 to 100,000.
     velocity_fps : array_like
-        Snatch velocity v_s [ft/s], > 0.
+        Snatch velocity v_s [ft/s], 10 to 800. The theory is incompressible: the
+        paper tests it at 170-500 ft/s, compressibility starts to matter above
+        about Mach 0.3 (335 ft/s at sea level, 290 ft/s above 36,000 ft), and
+        results beyond are extrapolations (see
+        :data:`~jsbchute.opening.model.VELOCITY_LIMIT`).
     canopy : Canopy
         Nominal diameter, C_D, D_pmax/D_o and line length (may hold arrays).
     porosity : array_like or callable

@@ -1,0 +1,83 @@
+"""The output writers: a file that cannot be written is one InputError naming it; no NaN or inf is written."""
+
+import errno
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from jsbchute import InputError
+from jsbchute.output.kml import write_kml
+from jsbchute.output.plots import plot_variations, save_figure
+from jsbchute.output.tables import RowWriter, json_ready, json_text, prepare_output, write_json, write_rows, write_text
+
+FULL_DISK = Path("/dev/full")
+needs_dev_full = pytest.mark.skipif(not FULL_DISK.exists(), reason="no /dev/full on this system")
+
+
+def test_non_finite_values_are_empty_cells_and_json_nulls(tmp_path):
+    path = write_rows(tmp_path / "t.csv", ["a", "b", "c", "d"],
+                      [{"a": np.nan, "b": np.inf, "c": None, "d": 1.5}, {"a": np.float64(-np.inf), "b": 2.0,
+                                                                        "c": "ok", "d": 3}])
+    assert path.read_text().splitlines() == ["a,b,c,d", ",,,1.5", ",2,ok,3"]
+    value = {"x": float("nan"), "y": [np.float32(np.inf), np.int64(3)], "z": np.array([1.0, np.nan]), "t": (1.0,)}
+    assert json_ready(value) == {"x": None, "y": [None, 3], "z": [1.0, None], "t": [1.0]}
+    assert json.loads(json_text(value)) == {"x": None, "y": [None, 3], "z": [1.0, None], "t": [1.0]}
+    assert "NaN" not in write_json(tmp_path / "v.json", value).read_text()
+
+
+def _enospc(*args, **kwargs):
+    raise OSError(errno.ENOSPC, "No space left on device")
+
+
+def test_a_full_disk_during_a_row_is_one_error_naming_the_file(tmp_path, monkeypatch):
+    writer = RowWriter(tmp_path / "rows.csv", ["a"])
+    writer.write({"a": 1.0})
+    monkeypatch.setattr(writer.handle, "flush", _enospc)
+    with pytest.raises(InputError, match=r"^cannot write .*rows.csv: No space left on device$"):
+        writer.write({"a": 2.0})
+    monkeypatch.undo()
+    writer.close()
+
+
+def test_a_full_disk_while_writing_text_or_json(tmp_path, monkeypatch):
+    monkeypatch.setattr(Path, "write_text", _enospc)
+    with pytest.raises(InputError, match=r"^cannot write .*report.md: No space left on device$"):
+        write_text(tmp_path / "report.md", "# report\n")
+    with pytest.raises(InputError, match=r"^cannot write .*summary.json: No space left on device$"):
+        write_json(tmp_path / "summary.json", {"a": 1})
+
+
+@needs_dev_full
+def test_dev_full_behind_each_writer(tmp_path):
+    for name in ("rows.csv", "report.md", "summary.json", "figure.png", "impacts.kml"):
+        (tmp_path / name).symlink_to(FULL_DISK)
+    with pytest.raises(InputError, match="rows.csv: No space left on device"):
+        write_rows(tmp_path / "rows.csv", ["a"], [{"a": "x" * 100000}])
+    with pytest.raises(InputError, match="report.md: No space left on device"):
+        write_text(tmp_path / "report.md", "text")
+    with pytest.raises(InputError, match="summary.json: No space left on device"):
+        write_json(tmp_path / "summary.json", {"a": 1})
+    with pytest.raises(InputError, match="figure.png: No space left on device"):
+        save_figure(plot_variations(np.array([200.0, 300.0]), {"case": (np.ones(2), np.ones(2))}, "t"),
+                    tmp_path / "figure.png")
+    empty = type("Impacts", (), {"sample": [], "latitude_deg": [], "longitude_deg": [], "peak_force_lbs": []})
+    with pytest.raises(InputError, match="impacts.kml: No space left on device"):
+        write_kml(tmp_path / "impacts.kml", "s", (0.0, 0.0), (0.0, 0.0), empty, {})
+
+
+def test_a_folder_where_a_file_is_expected(tmp_path):
+    (tmp_path / "rows.csv").mkdir()
+    (tmp_path / "report.md").mkdir()
+    with pytest.raises(InputError, match="^cannot write .*rows.csv: Is a directory$"):
+        write_rows(tmp_path / "rows.csv", ["a"], [])
+    with pytest.raises(InputError, match="^cannot write .*report.md: Is a directory$"):
+        write_text(tmp_path / "report.md", "text")
+
+
+def test_an_output_folder_that_is_a_file(tmp_path):
+    (tmp_path / "out").write_text("")
+    for folder in (tmp_path / "out", tmp_path / "out" / "sub"):
+        with pytest.raises(InputError, match=f"^output folder {folder} cannot be written: "):
+            prepare_output(folder)
+
