@@ -81,18 +81,23 @@ def _opening_parser(subparsers):
     parser.add_argument("--weight", help=f"suspended weight W (lb, or with a unit), {WEIGHT_LIMIT.describe()}")
     altitude = parser.add_mutually_exclusive_group()
     altitude.add_argument("--altitude", help=f"snatch altitude (ft, or with a unit), {ALTITUDE_LIMIT.describe()}")
-    altitude.add_argument("--sigma", type=float, help=f"density ratio rho/rho_0 instead of the altitude, {SIGMA_LIMIT.describe()}")
+    altitude.add_argument("--sigma", type=float,
+                          help=f"density ratio rho/rho_0 instead of the altitude, {SIGMA_LIMIT.describe()}")
     parser.add_argument("--velocity", help=f"snatch velocity v_s (ft/s, or with a unit), {VELOCITY_LIMIT.describe()} "
                         "(the theory is incompressible: compressibility matters above about Mach 0.3)")
-    parser.add_argument("--diameter", help=f"nominal canopy diameter D_o (ft, or with a unit), {DIAMETER_LIMIT.describe()}")
-    parser.add_argument("--cd", type=float, default=0.75, help=f"drag coefficient on S_o = pi D_o^2/4, {CD_LIMIT.describe()} (default 0.75)")
+    parser.add_argument("--diameter",
+                        help=f"nominal canopy diameter D_o (ft, or with a unit), {DIAMETER_LIMIT.describe()}")
+    parser.add_argument("--cd", type=float, default=0.75,
+                        help=f"drag coefficient on S_o = pi D_o^2/4, {CD_LIMIT.describe()} (default 0.75)")
     parser.add_argument(
         "--porosity",
         help="effective porosity c (0 to 1/2.2), or table-iv / table-v for the paper's values",
     )
     parser.add_argument("--max-diameter-ratio", type=float, default=HEMISPHERE_DIAMETER_RATIO,
-                        help=f"D_pmax/D_o, {DIAMETER_RATIO_LIMIT.describe()} (default 2/pi = 0.637, the theory's hemisphere)")
-    parser.add_argument("--line-length", help=f"suspension-line length L_s (ft, or with a unit; default D_o), {LINE_LENGTH_LIMIT.describe()}")
+                        help=f"D_pmax/D_o, {DIAMETER_RATIO_LIMIT.describe()} "
+                        "(default 2/pi = 0.637, the theory's hemisphere)")
+    parser.add_argument("--line-length", help="suspension-line length L_s (ft, or with a unit; default D_o), "
+                        f"{LINE_LENGTH_LIMIT.describe()}")
     parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="closed: the paper's eqns 10-13 (default); numerical: eqns 1 and 3 integrated")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
@@ -403,6 +408,17 @@ def main(argv=None):
               + (f": {error.filename}" if error.filename else ""), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"jsbchute {args.command}: interrupted; the rows finished so far are in the output CSV",
-              file=sys.stderr)
+        print(f"jsbchute {args.command}: {_interrupted(args)}", file=sys.stderr)
         return 130
+
+
+def _interrupted(args):
+    """What an interrupted command leaves behind, as its last line says it."""
+    if args.command in ("validate", "altitude-study", "sensitivity", "compare"):
+        # The sweeps write each row as it is finished; validate its files one by one.
+        return f"interrupted; what was finished is in {args.output}"
+    if args.command == "drop":
+        return "interrupted; the drop's outputs were not written"
+    if args.command == "tables" or (args.command == "opening" and not args.cases):
+        return "interrupted"
+    return "interrupted; the rows finished so far are in the output CSV"

@@ -213,7 +213,7 @@ def drop_model(model, altitude_ft, velocity_fps, output, heading_deg=0.0, deploy
     Raises
     ------
     InputError
-        If the model does not exist.
+        If the model does not exist or the output folder cannot be written.
     DropError
         As :func:`drop`.
     """
@@ -327,7 +327,8 @@ def sensitivity(output, velocities=None, progress=True):
         :func:`~jsbchute.studies.sweeps.sensitivity_changes`) and the paths
         written (dict: ``csv``, ``changes``, ``figures`` (list), ``report``).
     """
-    velocities = sweeps.velocity_range(200.0, 450.0, 10.0) if velocities is None else sweeps.check_velocities(velocities)
+    velocities = (sweeps.velocity_range(200.0, 450.0, 10.0) if velocities is None
+                  else sweeps.check_velocities(velocities))
     directory = prepare_output(output)
     with RowWriter(directory / "sensitivity.csv", sweeps.SENSITIVITY_COLUMNS) as writer, \
             _progress(sweeps.sensitivity_sweeps(), "sensitivity", progress) as bar:
@@ -371,7 +372,8 @@ def compare(output, ramp_time_s=1.0):
     paths = {"csv": writer.path,
              "statistics": write_rows(directory / "compare-statistics.csv", list(statistics[0]), statistics),
              "plot": save_figure(plot_method_comparison(drops.force_lbs, forces), directory / "compare.png")}
-    paths["report"] = write_text(directory / "compare-report.md", compare_report(statistics, ramp_time_s, paths["plot"]))
+    paths["report"] = write_text(directory / "compare-report.md",
+                                 compare_report(statistics, ramp_time_s, paths["plot"]))
     return statistics, paths
 
 

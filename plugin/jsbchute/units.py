@@ -72,10 +72,10 @@ def to_default_unit(text, kind, name):
     5905.5
     >>> to_default_unit("250", "velocity", "velocity")
     250.0
-    >>> to_default_unit("250 kg", "velocity", "velocity")
+    >>> to_default_unit("250 kg", "velocity", "velocity")  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
-    jsbchute.errors.InputError: velocity = '250 kg' has dimension [mass]; accepted: a plain number in ft/s, or a length / time with its unit
+    jsbchute.errors.InputError: velocity = '250 kg' has dimension [mass]; accepted: ...
     """
     unit, dimensions = KINDS[kind]
     try:

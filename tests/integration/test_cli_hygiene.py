@@ -260,3 +260,36 @@ def test_jsbsim_s_messages_stay_off_stdout(arguments, capfd, tmp_path):
         assert status == 2 and out == ""
         assert err.splitlines()[-1].startswith("jsbchute drop: error: run script")
     assert "psi value" in err or "could not be loaded" in err, "JSBSim's message went to stderr"
+
+
+@pytest.mark.parametrize("arguments, says", [
+    (["tables"], "jsbchute tables: interrupted\n"),
+    (OPENING, "jsbchute opening: interrupted\n"),
+    (["drop", "--output", "out"], "jsbchute drop: interrupted; the drop's outputs were not written\n"),
+])
+def test_an_interruption_says_truthfully_what_it_kept(arguments, says, capsys, tmp_path, monkeypatch):
+    from jsbchute import commands
+
+    def interrupt(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.chdir(tmp_path)
+    for name in ("tables", "opening", "drop"):
+        monkeypatch.setattr(commands, name, interrupt)
+    assert main(arguments) == 130
+    assert capsys.readouterr().err == says
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_message_of_several_lines_from_below_is_printed_on_one(capsys, monkeypatch):
+    """JSBSim's complaints reach DropError messages with their line breaks; the CLI prints one line."""
+    from jsbchute import commands
+    from jsbchute.errors import InputError
+
+    def refuse(*args, **kwargs):
+        raise InputError("run script x.xml could not be loaded:\n\nIn file x.xml: line 6\nExpecting a number")
+
+    monkeypatch.setattr(commands, "tables", refuse)
+    assert main(["tables"]) == 2
+    assert capsys.readouterr().err == ("jsbchute tables: error: run script x.xml could not be loaded: In file x.xml: "
+                                       "line 6 Expecting a number\n")

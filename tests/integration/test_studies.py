@@ -90,7 +90,7 @@ def test_unwritable_output_exit_2(tmp_path, capsys):
     assert "cannot be written" in capsys.readouterr().err
 
 
-def test_interrupted_sweep_keeps_finished_rows(tmp_path, monkeypatch):
+def test_interrupted_sweep_keeps_finished_rows(tmp_path, monkeypatch, capsys):
     from jsbchute.studies import sweeps as studies
 
     calls = {"n": 0}
@@ -105,3 +105,4 @@ def test_interrupted_sweep_keeps_finished_rows(tmp_path, monkeypatch):
     monkeypatch.setattr(studies, "solve_opening", interrupt_after_two)
     assert main(["altitude-study", "--output", str(tmp_path), "--velocities", "200:300:50"]) == 130
     assert len(_rows(tmp_path / "altitude-study.csv")) == 2 * 3
+    assert capsys.readouterr().err.endswith(f"interrupted; what was finished is in {tmp_path}\n")
