@@ -26,7 +26,7 @@ WEIGHT_LIMIT = Limit(1.0, 100000.0, "lb")
 #: 800 ft/s still takes a store retarder deployed at 600 ft/s and keeps every opening
 #: subsonic, below Mach 0.83 even where sound is slowest in the accepted atmosphere
 #: (968 ft/s). At the other end the theory leaves gravity out, which is wrong near a
-#: loaded canopy's rate of descent (15-25 ft/s): 10 ft/s is the lowest accepted.
+#: loaded canopy's rate of descent (15-30 ft/s): 10 ft/s is the lowest accepted.
 VELOCITY_LIMIT = Limit(10.0, 800.0, "ft/s")
 #: A filling time given rather than predicted (a ramp's, or one the numerical model
 #: follows) [s]: from an opening all but instant, 1 ms, to ten minutes, far past any
