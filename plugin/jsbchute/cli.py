@@ -5,15 +5,18 @@ on one line of stderr with exit status 2.
 """
 
 import argparse
-import json
+import contextlib
+import importlib.metadata
 import math
+import os
 import sys
 from pathlib import Path
 
 from . import commands
 from .errors import DropError, InputError
 from .opening import THEORIES
-from .output.tables import json_ready, summary_json
+from .opening.model import VELOCITY_LIMIT, WEIGHT_LIMIT
+from .output.tables import json_text, summary_json
 from .output.text import (
     carp_summary,
     compare_summary,
@@ -24,7 +27,14 @@ from .output.text import (
     tables_report,
     validation_summary,
 )
-from .physics.canopy import HEMISPHERE_DIAMETER_RATIO
+from .physics.atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT
+from .physics.canopy import (
+    CD_LIMIT,
+    DIAMETER_LIMIT,
+    DIAMETER_RATIO_LIMIT,
+    HEMISPHERE_DIAMETER_RATIO,
+    LINE_LENGTH_LIMIT,
+)
 from .physics.porosity import POROSITY_TABLES
 from .studies.sweeps import velocity_range
 from .units import to_default_unit
@@ -40,6 +50,27 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+def _version():
+    """The installed package's version, as ``jsbchute --version`` prints it."""
+    try:
+        return importlib.metadata.version("jsbchute")
+    except importlib.metadata.PackageNotFoundError:
+        return "unknown (jsbchute is not installed; run from a source tree)"
+
+
+def _stdout_to_stderr():
+    """Send what is printed on stdout meanwhile to stderr: JSBSim's default logger prints
+    its messages there, and stdout carries only what a command promises (its JSON, its summary)."""
+    return contextlib.redirect_stdout(sys.stderr)
+
+
+def _output_name(text):
+    """An --output folder name: refused when empty (it would silently be the current folder)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("the folder name is empty; give a folder for the outputs")
+    return text
+
+
 def _opening_parser(subparsers):
     parser = subparsers.add_parser(
         "opening",
@@ -47,20 +78,26 @@ def _opening_parser(subparsers):
         description="Filling time and opening force from the 1972 linearised theory. Plain numbers are in lb, "
         "ft and ft/s; a value with a unit ('90 kg', '1800 m', '75 m/s') is converted.",
     )
-    parser.add_argument("--weight", help="suspended weight W (lb, or with a unit)")
+    parser.add_argument("--weight", help=f"suspended weight W (lb, or with a unit), {WEIGHT_LIMIT.describe()}")
     altitude = parser.add_mutually_exclusive_group()
-    altitude.add_argument("--altitude", help="snatch altitude (ft, or with a unit), -5,000 to 100,000 ft")
-    altitude.add_argument("--sigma", type=float, help="density ratio rho/rho_0 instead of the altitude")
-    parser.add_argument("--velocity", help="snatch velocity v_s (ft/s, or with a unit)")
-    parser.add_argument("--diameter", help="nominal canopy diameter D_o (ft, or with a unit)")
-    parser.add_argument("--cd", type=float, default=0.75, help="drag coefficient on S_o = pi D_o^2/4 (default 0.75)")
+    altitude.add_argument("--altitude", help=f"snatch altitude (ft, or with a unit), {ALTITUDE_LIMIT.describe()}")
+    altitude.add_argument("--sigma", type=float,
+                          help=f"density ratio rho/rho_0 instead of the altitude, {SIGMA_LIMIT.describe()}")
+    parser.add_argument("--velocity", help=f"snatch velocity v_s (ft/s, or with a unit), {VELOCITY_LIMIT.describe()} "
+                        "(the theory is incompressible: compressibility matters above about Mach 0.3)")
+    parser.add_argument("--diameter",
+                        help=f"nominal canopy diameter D_o (ft, or with a unit), {DIAMETER_LIMIT.describe()}")
+    parser.add_argument("--cd", type=float, default=0.75,
+                        help=f"drag coefficient on S_o = pi D_o^2/4, {CD_LIMIT.describe()} (default 0.75)")
     parser.add_argument(
         "--porosity",
         help="effective porosity c (0 to 1/2.2), or table-iv / table-v for the paper's values",
     )
     parser.add_argument("--max-diameter-ratio", type=float, default=HEMISPHERE_DIAMETER_RATIO,
-                        help="D_pmax/D_o (default 2/pi = 0.637, the theory's hemisphere)")
-    parser.add_argument("--line-length", help="suspension-line length L_s (ft, or with a unit; default D_o)")
+                        help=f"D_pmax/D_o, {DIAMETER_RATIO_LIMIT.describe()} "
+                        "(default 2/pi = 0.637, the theory's hemisphere)")
+    parser.add_argument("--line-length", help="suspension-line length L_s (ft, or with a unit; default D_o), "
+                        f"{LINE_LENGTH_LIMIT.describe()}")
     parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="closed: the paper's eqns 10-13 (default); numerical: eqns 1 and 3 integrated")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
@@ -102,7 +139,7 @@ def _run_opening(args):
         sigma=args.sigma, cd=args.cd, max_diameter_ratio=args.max_diameter_ratio,
         line_length_ft=None if args.line_length is None else to_default_unit(args.line_length, "length", "line_length"),
         solver=args.solver)
-    print(json.dumps(record, indent=2) if args.json else opening_summary(record))
+    print(json_text(record) if args.json else opening_summary(record))
     return 0
 
 
@@ -131,34 +168,53 @@ def _drop_parser(subparsers):
     parser.add_argument("--model", help="model under aircraft/, e.g. flat28-200lb (instead of a script)")
     parser.add_argument("--altitude", help="release altitude (ft, or with a unit)")
     parser.add_argument("--velocity", help="release airspeed (ft/s, or with a unit)")
-    parser.add_argument("--heading", type=float, default=0.0, help="release heading [deg] (default 0, north)")
-    parser.add_argument("--deploy-delay", type=float, default=1.0, help="deployment after release [s] (default 1)")
+    parser.add_argument("--heading", type=float, help="with --model: release heading [deg] (default 0, north)")
+    parser.add_argument("--deploy-delay", type=float,
+                        help="with --model: deployment after release [s] (default 1)")
     parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="opening model for the filling time at snatch (default closed)")
-    parser.add_argument("--output", help="folder for the outputs (default ./jsbchute-output/NAME)")
+    parser.add_argument("--output", type=_output_name, help="folder for the outputs (default ./jsbchute-output/NAME)")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     parser.add_argument("--no-plot", action="store_true", help="do not write drop.png")
     parser.set_defaults(run=_run_drop)
 
 
+def _drop_of(args):
+    """The drop of ``args``: a model released level, or a run script (the demo by default)."""
+    if args.model is not None:
+        missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
+                   if value is None]
+        if missing:
+            raise InputError(f"--model needs {' and '.join(missing)}")
+        altitude_ft = to_default_unit(args.altitude, "length", "altitude")
+        velocity_fps = to_default_unit(args.velocity, "velocity", "velocity")
+        name = f"{args.model}-{altitude_ft:g}-{velocity_fps:g}"
+        release = {key: value for key, value in (("heading_deg", args.heading),
+                                                 ("deploy_delay_s", args.deploy_delay)) if value is not None}
+        return commands.drop_model(args.model, altitude_ft, velocity_fps, args.output or DEFAULT_OUTPUT_ROOT / name,
+                                   solver=args.solver, plot=not args.no_plot, **release)
+    script = args.script or "scripts/demo.xml"
+    return commands.drop(script, args.output or DEFAULT_OUTPUT_ROOT / Path(script).stem, args.solver,
+                         plot=not args.no_plot)
+
+
 def _run_drop(args):
-    if args.model and args.script:
+    # An empty name is a name given (and refused), not the demo.
+    if args.model is not None and args.script is not None:
         raise InputError("give either a run script or --model, not both")
+    if args.script is not None and not args.script.strip():
+        raise InputError("the run script's name is empty; give a JSBSim run script, or none for the demo")
+    if args.model is not None and not args.model.strip():
+        raise InputError("--model is empty; give a model under aircraft/, e.g. flat28-200lb")
+    release_flags = {"--altitude": args.altitude, "--velocity": args.velocity, "--heading": args.heading,
+                     "--deploy-delay": args.deploy_delay}
+    given = [flag for flag, value in release_flags.items() if value is not None]
+    if args.model is None and given:
+        raise InputError(f"{' and '.join(given)} {'go' if len(given) > 1 else 'goes'} with --model; "
+                         "a run script sets its own release and deployment")
     try:
-        if args.model:
-            missing = [flag for flag, value in (("--altitude", args.altitude), ("--velocity", args.velocity))
-                       if value is None]
-            if missing:
-                raise InputError(f"--model needs {' and '.join(missing)}")
-            name = f"{args.model}-{args.altitude}-{args.velocity}".replace(" ", "")
-            result, paths = commands.drop_model(
-                args.model, to_default_unit(args.altitude, "length", "altitude"),
-                to_default_unit(args.velocity, "velocity", "velocity"), args.output or DEFAULT_OUTPUT_ROOT / name,
-                args.heading, args.deploy_delay, args.solver, plot=not args.no_plot)
-        else:
-            script = args.script or "scripts/demo.xml"
-            result, paths = commands.drop(script, args.output or DEFAULT_OUTPUT_ROOT / Path(script).stem, args.solver,
-                                          plot=not args.no_plot)
+        with _stdout_to_stderr():
+            result, paths = _drop_of(args)
     except DropError as error:
         if error.paths:
             print(f"what was simulated is in {error.paths['history']}", file=sys.stderr)
@@ -179,10 +235,11 @@ def _velocities(text):
     """--velocities START:STOP:STEP [ft/s], or None for the command's default."""
     if text is None:
         return None
-    parts = text.split(":")
-    if len(parts) != 3:
-        raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10")
-    return velocity_range(*_numbers(",".join(parts), "velocities"))
+    try:
+        start, stop, step = (float(part) for part in text.split(":"))
+    except ValueError:
+        raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10") from None
+    return velocity_range(start, stop, step)
 
 
 def _study_parsers(subparsers):
@@ -190,14 +247,15 @@ def _study_parsers(subparsers):
         "validate", help="the model at every one of the 76 field drops: errors, Figs 3-8, report",
         description="Score the paper's calculated values and this project's solvers and porosity choices "
         "against every measured drop of Tables I-III; write CSV, plots in the manner of Figs 3-8 and a report.")
-    validate.add_argument("--output", default="jsbchute-output/validate", help="output folder")
+    validate.add_argument("--output", type=_output_name, default="jsbchute-output/validate", help="output folder")
     validate.set_defaults(run=_run_validate)
 
     altitude = subparsers.add_parser(
         "altitude-study", help="peak force and filling time against snatch velocity by altitude (Figs 9-11)",
         description="Peak force and filling time against snatch velocity for each weight at several altitudes, "
         "closed form (default) or through JSBSim drops (--trajectory).")
-    altitude.add_argument("--output", default="jsbchute-output/altitude-study", help="output folder")
+    altitude.add_argument("--output", type=_output_name, default="jsbchute-output/altitude-study",
+                          help="output folder")
     altitude.add_argument("--weights", default="200,440,820", help="suspended weights [lb]: 200, 440, 820")
     altitude.add_argument("--altitudes", default="0,6000,13000,21000,30000", help="altitudes [ft]")
     altitude.add_argument("--velocities", help="START:STOP:STEP [ft/s] (default 150:500:10; 150:500:25 "
@@ -209,7 +267,8 @@ def _study_parsers(subparsers):
         "sensitivity", help="section 9: D_pmax, C_D and porosity variations",
         description="Section 9 reproduced: D_pmax 0.70 to 0.68 D_o, C_D 0.7 to 0.8, Table IV against "
         "Table V porosity, on the force and the filling time across snatch velocity.")
-    sensitivity.add_argument("--output", default="jsbchute-output/sensitivity", help="output folder")
+    sensitivity.add_argument("--output", type=_output_name, default="jsbchute-output/sensitivity",
+                             help="output folder")
     sensitivity.add_argument("--velocities", help="START:STOP:STEP [ft/s] (default 200:450:10)")
     sensitivity.set_defaults(run=_run_sensitivity)
 
@@ -217,7 +276,7 @@ def _study_parsers(subparsers):
         "compare", help="this theory against instant full drag and drag-area ramps, at the 76 drops",
         description="Peak force and its time from this theory, full drag at snatch, a drag area ramped over "
         "--ramp-time, and a ramp over the theory's t_f, against the measured drops.")
-    compare.add_argument("--output", default="jsbchute-output/compare", help="output folder")
+    compare.add_argument("--output", type=_output_name, default="jsbchute-output/compare", help="output folder")
     compare.add_argument("--ramp-time", type=float, default=1.0, help="ramp time of method (c) [s] (default 1)")
     compare.set_defaults(run=_run_compare)
 
@@ -250,7 +309,7 @@ def _mission_parsers(subparsers):
 
 def _run_carp(args):
     carp = commands.carp(args.scenario)
-    print(json.dumps(json_ready(carp), indent=2, allow_nan=False) if args.json else carp_summary(carp))
+    print(json_text(carp) if args.json else carp_summary(carp))
     return 0 if carp["status"] == "ok" else 1
 
 
@@ -296,9 +355,9 @@ def _run_validate(args):
 def _run_altitude_study(args):
     weights = _numbers(args.weights, "weights")
     altitudes = _numbers(args.altitudes, "altitudes")
-    if not altitudes:
-        raise InputError("--altitudes is empty; give altitudes in ft separated by commas")
-    _, paths = commands.altitude_study(args.output, weights, altitudes, _velocities(args.velocities), args.trajectory)
+    with _stdout_to_stderr():
+        _, paths = commands.altitude_study(args.output, weights, altitudes, _velocities(args.velocities),
+                                           args.trajectory)
     _report_paths(paths)
     return 0
 
@@ -325,6 +384,7 @@ def build_parser():
     argparse.ArgumentParser
     """
     parser = _Parser(prog="jsbchute", description="Parachute opening dynamics for JSBSim trajectories.")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _opening_parser(subparsers)
     _tables_parser(subparsers)
@@ -345,16 +405,41 @@ def main(argv=None):
     Returns
     -------
     int
-        The exit status: 0, 1 for a CARP that did not converge, 2 for bad
-        input, 130 when interrupted.
+        The exit status: 0, 1 for a CARP that did not converge or an output
+        whose reader went away (``jsbchute tables | head -1``), 2 for bad input
+        or an output that cannot be written, 130 when interrupted.
     """
     args = build_parser().parse_args(argv)
     try:
-        return args.run(args)
+        status = args.run(args)
+        # Flushed here, so that a closed pipe is met inside this try.
+        sys.stdout.flush()
+        return status
+    except BrokenPipeError:
+        # As the Python documentation recommends: the reader is gone; send what
+        # is left to devnull so that the flush at exit does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     except InputError as error:
-        print(f"jsbchute {args.command}: error: {error}", file=sys.stderr)
+        # One line always, whatever a lower layer put in the message.
+        print(f"jsbchute {args.command}: error: {' '.join(str(error).split())}", file=sys.stderr)
+        return 2
+    except OSError as error:
+        print(f"jsbchute {args.command}: error: {error.strerror or error}"
+              + (f": {error.filename}" if error.filename else ""), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"jsbchute {args.command}: interrupted; the rows finished so far are in the output CSV",
-              file=sys.stderr)
+        print(f"jsbchute {args.command}: {_interrupted(args)}", file=sys.stderr)
         return 130
+
+
+def _interrupted(args):
+    """What an interrupted command leaves behind, as its last line says it."""
+    if args.command in ("validate", "altitude-study", "sensitivity", "compare"):
+        # The sweeps write each row as it is finished; validate its files one by one.
+        return f"interrupted; what was finished is in {args.output}"
+    if args.command == "drop":
+        return "interrupted; the drop's outputs were not written"
+    if args.command == "tables" or (args.command == "opening" and not args.cases):
+        return "interrupted"
+    return "interrupted; the rows finished so far are in the output CSV"

@@ -592,12 +592,13 @@ class CsvSamples:
                         rows.write(row)
                 yield write
         except OSError as error:  # a full disk: in a write, or in the last flush as the file closes
-            raise _write_error(self.path, error) from None
+            raise _write_error(f"cannot write {self.path}: {error.strerror or error}") from None
+        except InputError as error:  # the same, as RowWriter reports it
+            raise _write_error(str(error)) from None
 
 
-def _write_error(path, error):
-    return InputError(f"cannot write {path}: {error.strerror or error}; the samples finished before are kept: "
-                      "--resume runs the rest")
+def _write_error(what):
+    return InputError(f"{what}; the samples finished before are kept: --resume runs the rest")
 
 
 class ParquetSamples:
@@ -694,7 +695,7 @@ class ParquetSamples:
         try:
             self.path.mkdir(exist_ok=True)
         except OSError as error:
-            raise _write_error(self.path, error) from None
+            raise _write_error(f"cannot write {self.path}: {error.strerror or error}") from None
         pending = []
         last_part = time.monotonic()
 
@@ -732,7 +733,7 @@ class ParquetSamples:
         except OSError as error:
             with contextlib.suppress(OSError):
                 temporary.unlink()
-            raise _write_error(self.path, error) from None
+            raise _write_error(f"cannot write {self.path}: {error.strerror or error}") from None
 
 
 def sample_store(directory, output_format="csv"):
