@@ -308,7 +308,8 @@ def _mission_parsers(subparsers):
 
 
 def _run_carp(args):
-    carp = commands.carp(args.scenario)
+    with _stdout_to_stderr():
+        carp = commands.carp(args.scenario)
     print(json_text(carp) if args.json else carp_summary(carp))
     return 0 if carp["status"] == "ok" else 1
 
@@ -329,10 +330,11 @@ def _whole(text, flag):
 
 
 def _run_montecarlo(args):
-    carp, result, paths = commands.montecarlo(
-        args.scenario, _whole(args.samples, "--samples"), args.output, _whole(args.seed, "--seed"), args.scheduler,
-        args.resume, None if args.workers is None else _whole(args.workers, "--workers"),
-        output_format=args.output_format)
+    with _stdout_to_stderr():
+        carp, result, paths = commands.montecarlo(
+            args.scenario, _whole(args.samples, "--samples"), args.output, _whole(args.seed, "--seed"),
+            args.scheduler, args.resume, None if args.workers is None else _whole(args.workers, "--workers"),
+            output_format=args.output_format)
     print(montecarlo_summary(carp, result))
     _report_paths(paths)
     return 0

@@ -253,3 +253,17 @@ def test_wind_from_jsbsim_atmosphere_drifts_the_load(tmp_path):
     drift = windy.summary.landing_east_ft - calm.summary.landing_east_ft
     # Under the canopy the load moves with the air: the drift is about wind x time aloft.
     assert drift == pytest.approx(20.0 * windy.summary.landing_time_s, rel=0.05)
+
+
+@pytest.mark.jsbsim
+@pytest.mark.parametrize("dt", ["0", "-0.01", "1.0"])
+def test_a_run_step_that_cannot_fly_is_refused(tmp_path, dt):
+    script = _write_script(tmp_path, "flat28-200lb", [("deploy", "simulation/sim-time-sec ge 1", "")])
+    script.write_text(script.read_text().replace('dt="0.00833333"', f'dt="{dt}"'))
+    with pytest.raises(DropError, match=r"its run step dt = .* s is outside the accepted range \[0.0001, 0.05\] s"):
+        Drop(script).run()
+
+
+def test_a_release_heading_must_be_an_angle():
+    with pytest.raises(DropError, match="heading_deg = nan deg is outside the accepted range"):
+        Drop.from_options("flat28-200lb", 6000.0, 250.0, heading_deg=float("nan"))

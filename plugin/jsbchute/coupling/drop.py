@@ -88,6 +88,7 @@ import numpy as np
 
 from ..errors import DropError, InputError, Limit
 from ..opening import get_model, solve_opening
+from ..opening.model import VELOCITY_LIMIT
 from ..physics.atmosphere import STANDARD_GRAVITY
 from ..physics.canopy import Canopy
 from .contract import (
@@ -123,8 +124,12 @@ FINE_STEPS_UNTIL_T = 0.02
 #: ground [ft], at most this high [ft], and these speeds and deployment delays.
 MIN_RELEASE_HEIGHT_FT = 50.0
 MAX_RELEASE_ALTITUDE_FT = 100000.0
-VELOCITY_LIMIT = Limit(1.0, 2000.0, "ft/s")
 DEPLOY_DELAY_LIMIT = Limit(0.0, 600.0, "s")
+HEADING_LIMIT = Limit(-360.0, 360.0, "deg")
+#: Run-script steps jsbchute flies with: JSBSim's models run at 50 to 1,000 Hz; a step of
+#: 0 never advances (the drop would never end) and one coarser than 0.05 s cannot follow
+#: a canopy's inflation.
+STEP_LIMIT = Limit(1e-4, 0.05, "s")
 
 
 class Status(str, enum.Enum):
@@ -368,6 +373,7 @@ class Drop:
         altitude_limit = Limit(ground_elevation_ft + MIN_RELEASE_HEIGHT_FT, MAX_RELEASE_ALTITUDE_FT, "ft")
         for name, value, limit in (("altitude_ft", altitude_ft, altitude_limit),
                                    ("velocity_fps", velocity_fps, VELOCITY_LIMIT),
+                                   ("heading_deg", heading_deg, HEADING_LIMIT),
                                    ("deploy_delay_s", deploy_delay_s, DEPLOY_DELAY_LIMIT)):
             if limit.violated(value):
                 raise DropError(limit.message(name, value))
@@ -403,6 +409,10 @@ class Drop:
         if not loaded:
             raise DropError(f"run script {self.script} could not be loaded (does its model exist under "
                             f"{self.root / 'aircraft'}?)")
+        step = fdm.get_delta_t()
+        if STEP_LIMIT.violated(step):
+            raise DropError(f"{self.script}: its run step " + STEP_LIMIT.message("dt", step)
+                            + "; set <run dt=...> to JSBSim's usual 0.00833333 (120 Hz)")
         fdm.run_ic()
         return fdm
 

@@ -49,6 +49,7 @@ import numpy as np
 
 from ..coupling.scripts import list_models
 from ..errors import InputError, Limit
+from ..opening.model import VELOCITY_LIMIT
 from ..physics.atmosphere import density_ratio
 from ..physics.porosity import MAX_POROSITY
 from ..units import registry
@@ -81,8 +82,9 @@ LIMITS = {
     "drop_zone.longitude_deg": Limit(-180.0, 180.0, "deg"),
     "drop_zone.elevation_ft": Limit(-1000.0, 20000.0, "ft"),
     "aircraft.altitude_ft": Limit(-1000.0, 60000.0, "ft"),
-    "aircraft.true_airspeed_kt": Limit(1.0, 600.0, "kt"),
-    "aircraft.indicated_airspeed_kt": Limit(1.0, 600.0, "kt"),
+    # Airdrop aircraft drop at 110 to 300 kt; 450 kt keeps the load within the opening model's velocities.
+    "aircraft.true_airspeed_kt": Limit(10.0, 450.0, "kt"),
+    "aircraft.indicated_airspeed_kt": Limit(10.0, 450.0, "kt"),
     "aircraft.heading_deg": Limit(0.0, 360.0, "deg"),
     "deployment.static_line_ft": Limit(0.0, 500.0, "ft"),
     "deployment.delay_s": Limit(0.0, 600.0, "s"),
@@ -300,6 +302,10 @@ def _true_airspeed(aircraft, altitude_ft):
     if given[0] == "indicated_airspeed_kt":
         # Indicated (equivalent, incompressible at drop speeds) to true: divide by sqrt(sigma).
         speed /= math.sqrt(float(density_ratio(altitude_ft)))
+        if VELOCITY_LIMIT.violated(speed):
+            raise InputError(f"aircraft.indicated_airspeed_kt = {aircraft[given[0]]:g} kt is a true airspeed of "
+                             f"{speed:.0f} ft/s at {altitude_ft:g} ft, outside the opening model's "
+                             f"{VELOCITY_LIMIT.describe()}")
     return speed
 
 
