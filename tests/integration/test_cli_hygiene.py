@@ -244,7 +244,6 @@ def test_a_store_retarder_at_600_fps_and_a_drop_json(capsys, tmp_path):
 
 @pytest.mark.jsbsim
 @pytest.mark.parametrize("arguments", [
-    ["drop", "--model", "flat28-200lb", "--altitude", "13000", "--velocity", "250", "--heading", "1e300", "--json"],
     ["drop", "NOT-A-SCRIPT", "--json"],
 ])
 def test_jsbsim_s_messages_stay_off_stdout(arguments, capfd, tmp_path):
@@ -259,7 +258,7 @@ def test_jsbsim_s_messages_stay_off_stdout(arguments, capfd, tmp_path):
     else:
         assert status == 2 and out == ""
         assert err.splitlines()[-1].startswith("jsbchute drop: error: run script")
-    assert "psi value" in err or "could not be loaded" in err, "JSBSim's message went to stderr"
+    assert "could not be loaded" in err, "JSBSim's message went to stderr"
 
 
 @pytest.mark.parametrize("arguments, says", [

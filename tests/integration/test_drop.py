@@ -101,7 +101,7 @@ def test_from_options_keeps_a_given_directory(tmp_path):
 
 @pytest.mark.parametrize("option, value, message", [
     ("altitude_ft", 540.0, "altitude_ft = 540 ft is outside the accepted range [550, 100000] ft"),
-    ("velocity_fps", 0.0, "velocity_fps = 0 ft/s is outside the accepted range [1, 2000] ft/s"),
+    ("velocity_fps", 0.0, "velocity_fps = 0 ft/s is outside the accepted range [10, 800] ft/s"),
     ("deploy_delay_s", -1.0, "deploy_delay_s = -1 s is outside the accepted range [0, 600] s"),
     ("velocity_fps", float("nan"), "velocity_fps = nan ft/s is outside"),
 ])
