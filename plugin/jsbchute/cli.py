@@ -176,6 +176,8 @@ def _drop_parser(subparsers):
     parser.add_argument("--output", type=_output_name, help="folder for the outputs (default ./jsbchute-output/NAME)")
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     parser.add_argument("--no-plot", action="store_true", help="do not write drop.png")
+    parser.add_argument("--root", help="JSBSim root of the script's model (a folder with aircraft/, systems/, "
+                        "scripts/); default: the script's folder's parent when it holds aircraft/, else jsbchute's")
     parser.set_defaults(run=_run_drop)
 
 
@@ -195,13 +197,15 @@ def _drop_of(args):
                                    solver=args.solver, plot=not args.no_plot, **release)
     script = args.script or "scripts/demo.xml"
     return commands.drop(script, args.output or DEFAULT_OUTPUT_ROOT / Path(script).stem, args.solver,
-                         plot=not args.no_plot)
+                         plot=not args.no_plot, root=args.root)
 
 
 def _run_drop(args):
     # An empty name is a name given (and refused), not the demo.
     if args.model is not None and args.script is not None:
         raise InputError("give either a run script or --model, not both")
+    if args.model is not None and args.root is not None:
+        raise InputError("--root goes with a run script; --model flies jsbchute's own models")
     if args.script is not None and not args.script.strip():
         raise InputError("the run script's name is empty; give a JSBSim run script, or none for the demo")
     if args.model is not None and not args.model.strip():

@@ -160,7 +160,7 @@ def _fly(drop_to_run, output, plot):
     return result, write_outputs(result, output, plot=plot)
 
 
-def drop(script, output, solver="closed", plot=True):
+def drop(script, output, solver="closed", plot=True, root=None):
     """``jsbchute drop SCRIPT``: a drop from a JSBSim run script.
 
     Parameters
@@ -173,6 +173,8 @@ def drop(script, output, solver="closed", plot=True):
         The opening model for the filling time at snatch.
     plot : bool
         Whether to draw ``drop.png``.
+    root : str or Path, optional
+        The JSBSim root of the script's model (see :class:`~jsbchute.coupling.drop.Drop`).
 
     Returns
     -------
@@ -186,7 +188,7 @@ def drop(script, output, solver="closed", plot=True):
         If the drop cannot be set up or does not reach snatch; what was simulated
         is written all the same, and ``error.paths`` says where.
     """
-    return _fly(Drop(script, solver=solver), Path(output), plot)
+    return _fly(Drop(script, solver=solver, root=root), Path(output), plot)
 
 
 def drop_model(model, altitude_ft, velocity_fps, output, heading_deg=0.0, deploy_delay_s=1.0, solver="closed",

@@ -41,6 +41,7 @@ GRAVITY_FREE_PLANET = """<?xml version="1.0"?>
 
 
 def _drop(tmp_path, planet=None, model="flat28-200lb", altitude=13000.0, velocity=250.0, dt=0.00833333):
+    tmp_path.mkdir(parents=True, exist_ok=True)
     init = tmp_path / "release.xml"
     init.write_text(release_initialization(altitude, velocity))
     script = tmp_path / "drop.xml"
@@ -155,3 +156,28 @@ def test_steady_descent_rate(script):
     rho = SEA_LEVEL_DENSITY * history["sigma"][last]
     expected = np.sqrt(2 * fdm_weight / (rho * (canopy_drag_area + payload_drag_area)))
     assert history["v_down_fps"][last] == pytest.approx(expected, rel=DESCENT_RATE_TOLERANCE)
+
+
+#: The same drop at a tenth of the script's step gives the same peak force within this (the issue's figure).
+STEP_INDEPENDENCE_TOLERANCE = 0.005
+
+
+@pytest.mark.parametrize("model, altitude, velocity", [("flat28-200lb", 13000.0, 250.0), ("flat28-820lb", 6000.0, 400.0)])
+def test_the_peak_force_does_not_depend_on_the_script_step(model, altitude, velocity, tmp_path):
+    coarse = _drop(tmp_path / "coarse", model=model, altitude=altitude, velocity=velocity)
+    fine = _drop(tmp_path / "fine", model=model, altitude=altitude, velocity=velocity, dt=0.000833333)
+    change = fine.summary.peak_force_lbs / coarse.summary.peak_force_lbs - 1
+    assert abs(change) < STEP_INDEPENDENCE_TOLERANCE, f"the peak force changes by {100 * change:+.2f} % at dt/10"
+
+
+def test_every_step_is_recorded_until_the_opening_has_settled():
+    history = Drop("scripts/demo.xml").run().history
+    settling = np.flatnonzero(history["phase"] == "settling")
+    steps = np.diff(history["time_s"][settling])
+    assert settling.size > 10 and steps.max() < 0.0084, "every step of the settling transient is a row"
+    # The acceleration over the last step of the transient, to the first row of the descent.
+    last = [settling[-1], settling[-1] + 1]
+    assert history["phase"][last[1]] == "descending"
+    velocity = np.stack([history[f"v_{axis}_fps"][last] for axis in ("north", "east", "down")])
+    acceleration = np.linalg.norm(velocity[:, 1] - velocity[:, 0]) / np.diff(history["time_s"][last])[0]
+    assert acceleration < 0.1 * 32.174, "settled: the acceleration within 0.1 g of the steady descent's"

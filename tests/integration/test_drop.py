@@ -71,7 +71,7 @@ def test_altitude_deployment():
 def test_phases_follow_in_order():
     phases = Drop("scripts/demo.xml").run().history["phase"]
     order = [phase for i, phase in enumerate(phases) if i == 0 or phase != phases[i - 1]]
-    assert order == ["freefall", "deploying", "inflating", "descending", "landed"]
+    assert order == ["freefall", "deploying", "inflating", "settling", "descending", "landed"]
 
 
 @pytest.mark.jsbsim

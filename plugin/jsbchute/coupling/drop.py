@@ -103,7 +103,7 @@ from .contract import (
     NORMAL_FORCE,
     read_canopy,
 )
-from .scripts import drop_script, jsbsim_root, release_initialization
+from .scripts import drop_script, jsbsim_root, release_initialization, script_root
 
 #: Columns of a drop's time history.
 HISTORY_COLUMNS = (
@@ -116,9 +116,16 @@ HISTORY_COLUMNS = (
 COARSE_RECORD_EVERY = 60
 #: A wind profile is written to JSBSim every this many steps (0.1 s).
 WIND_UPDATE_EVERY = 12
-#: JSBSim steps per run-script step from snatch until T = FINE_STEPS_UNTIL_T.
+#: Steps an inflation takes at least: a canopy that fills in fewer script steps
+#: (a retarder behind a fast store fills in hundredths of a second) is flown at
+#: t_f / MIN_INFLATION_STEPS, so that its peak force does not depend on the script's step.
+MIN_INFLATION_STEPS = 100
+#: Substeps per inflation step from snatch until T = FINE_STEPS_UNTIL_T.
 INFLATION_SUBSTEPS = 16
 FINE_STEPS_UNTIL_T = 0.02
+#: After full inflation every step is recorded until the transient has settled: the
+#: acceleration within this many g of the steady descent's (none).
+SETTLED_ACCELERATION_G = 0.1
 
 #: Releases that :meth:`Drop.from_options` accepts: at least this high above the
 #: ground [ft], at most this high [ft], and these speeds and deployment delays.
@@ -286,7 +293,10 @@ class Drop:
         3 integrated with the drop's own mass terms and gravity along the
         snatch flight path (about 0.1 s more per drop).
     root : Path, optional
-        JSBSim root directory; defaults to :func:`jsbsim_root`.
+        The JSBSim root (the folder of ``aircraft/``, ``systems/``, ``scripts/``)
+        the script's model is found in; by default the script's folder's parent
+        when it holds ``aircraft/`` (:func:`~jsbchute.coupling.scripts.script_root`),
+        else :func:`~jsbchute.coupling.scripts.jsbsim_root`.
     planet : Path, optional
         A JSBSim planet file to load instead of the Earth (for example one with
         a tiny GM, to check a gravity-free deployment).
@@ -299,7 +309,7 @@ class Drop:
     Raises
     ------
     DropError
-        When the run script does not exist.
+        When the run script does not exist, or the root has no ``aircraft/``.
 
     Examples
     --------
@@ -309,13 +319,17 @@ class Drop:
     """
 
     def __init__(self, script, solver="closed", root=None, planet=None, wind=None):
-        self.root = Path(root) if root else jsbsim_root()
         path = Path(script)
-        if not path.is_file() and (self.root / path).is_file():
-            path = self.root / path
+        search = Path(root) if root else jsbsim_root()
+        if not path.is_file() and (search / path).is_file():
+            path = search / path
         if not path.is_file():
-            raise DropError(f"run script {script} does not exist (looked in . and {self.root})")
+            raise DropError(f"run script {script} does not exist (looked in . and {search})")
         self.script = path.resolve()
+        self.root = Path(root).resolve() if root else script_root(self.script)
+        if not (self.root / "aircraft").is_dir():
+            raise DropError(f"JSBSim root {self.root} has no aircraft/ folder; give the folder that holds "
+                            "aircraft/, systems/ and scripts/")
         self.solver = solver
         self.planet = planet
         self.wind = wind
@@ -593,7 +607,11 @@ class _Simulation:
         self.line_paid_out_ft = 0.0
         self.line_dt = 0.0
         self.script_dt = read.dt()
+        self.inflation_dt = self.script_dt
         self.fine_steps = False
+        #: The velocity (north, east, down) [ft/s] and time [s] of the last step while settling.
+        self.last_velocity = None
+        self.acceleration = math.inf
         self.filling_time = None
         self.schedule = None
         #: Dimensionless time of the present state and of the coming one [-].
@@ -732,7 +750,8 @@ class _Simulation:
         switches on, so the start of the inflation runs at a finer step.
         """
         self.script_dt = self.read.dt()
-        self.fdm.set_dt(self.script_dt / INFLATION_SUBSTEPS)
+        self.inflation_dt = min(self.script_dt, self.filling_time / MIN_INFLATION_STEPS)
+        self.fdm.set_dt(self.inflation_dt / INFLATION_SUBSTEPS)
         self.fine_steps = True
         self._advance_inflation()
 
@@ -742,7 +761,7 @@ class _Simulation:
         snatch = self.events["snatch_time_s"]
         T = (time - snatch) / self.filling_time
         if self.fine_steps and T > FINE_STEPS_UNTIL_T:
-            self.fdm.set_dt(self.script_dt)
+            self.fdm.set_dt(self.inflation_dt)
             self.fine_steps = False
         self.schedule_T = T
         self.coming_T = (time + self.read.dt() - snatch) / self.filling_time
@@ -774,22 +793,44 @@ class _Simulation:
             write.normal_z(z)
 
     def _after_inflation(self):
-        """Descending next, or, to stop at full inflation, the first state of the full canopy recorded."""
+        """Settling next, or, to stop at full inflation, the first state of the full canopy recorded."""
         if not self.stop_after_inflation:
-            return "descending"
-        self._begin("descending")
+            return "settling"
+        self._begin("settling")
         self._record()
         return Status.INFLATED
 
-    # Descent.
+    # Settling and descent.
 
     def _set_full_canopy(self):
-        """The full canopy's drag area; the air masses have settled (rate zero) as the opening model ends."""
+        """The full canopy's drag area at the script's step; the air masses have settled as the opening model ends.
+
+        The paper's model of the opening ends at T = 1, and so do its air masses
+        here. Holding them at their T = 1 values would need the along-path
+        acceleration of parachute-reactions.xml to count the model's other
+        external forces too (it counts gravity, its aerodynamics and the
+        parachute's), which it does not yet.
+        """
         self.fdm.set_dt(self.script_dt)
         self.write.drag_area(self.schedule.drag_area_ft2(1.0))
         self.write.air_mass(0.0)
         self.write.air_mass_rate(0.0)
         self.schedule_T = 1.0
+        self.last_velocity = None
+        self.acceleration = math.inf
+
+    def _measure_acceleration(self):
+        """The acceleration over the last step [ft/s^2], from JSBSim's velocities."""
+        read = self.read
+        velocity, time = (read.v_north(), read.v_east(), read.v_down()), read.time()
+        if self.last_velocity is not None:
+            (north, east, down), then = self.last_velocity
+            self.acceleration = math.sqrt((velocity[0] - north) ** 2 + (velocity[1] - east) ** 2
+                                          + (velocity[2] - down) ** 2) / (time - then)
+        self.last_velocity = velocity, time
+
+    def _settled(self):
+        return self.acceleration < SETTLED_ACCELERATION_G * STANDARD_GRAVITY
 
     # The state, the forces and the record.
 
@@ -952,10 +993,14 @@ PHASES = {phase.name: phase for phase in (
            on_landing=Status.OK, on_script_end=Status.SCRIPT_ENDED,
            begin=_Simulation._start_inflation, ended=_Simulation._filled, before_step=_Simulation._write_schedule,
            after_step=_Simulation._advance_inflation, next=_Simulation._after_inflation),
+    # Every step is recorded until the deceleration after full inflation has died away.
+    _Phase("settling", record_every=1, check_time_every=1,
+           on_landing=Status.OK, on_script_end=Status.SCRIPT_ENDED, landing_label="landed",
+           begin=_Simulation._set_full_canopy, ended=_Simulation._settled,
+           after_step=_Simulation._measure_acceleration, next=lambda simulation: "descending"),
     # The long descent checks the time limit at its rows only: one property read fewer per step.
     _Phase("descending", record_every=COARSE_RECORD_EVERY, check_time_every=COARSE_RECORD_EVERY,
-           on_landing=Status.OK, on_script_end=Status.SCRIPT_ENDED, landing_label="landed",
-           begin=_Simulation._set_full_canopy),
+           on_landing=Status.OK, on_script_end=Status.SCRIPT_ENDED, landing_label="landed"),
 )}
 
 #: What to do about each way a drop can fail.

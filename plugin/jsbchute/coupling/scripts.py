@@ -22,6 +22,27 @@ def jsbsim_root():
     return package / "jsbsim_root"
 
 
+def script_root(script):
+    """The JSBSim root a run script flies in, when none is given: the script's folder's parent.
+
+    As JSBSim's own layout has it (ROOT/scripts/NAME.xml beside ROOT/aircraft/),
+    a script in another root resolves its aircraft there; a script with no
+    aircraft/ beside its folder (one jsbchute wrote in a temporary folder, say)
+    flies in :func:`jsbsim_root`.
+
+    Parameters
+    ----------
+    script : Path
+        The run script.
+
+    Returns
+    -------
+    Path
+    """
+    candidate = Path(script).resolve().parent.parent
+    return candidate if (candidate / "aircraft").is_dir() else jsbsim_root()
+
+
 def list_models(root=None):
     """Names of the models under ``root``/aircraft: the folders NAME that hold NAME.xml.
 
