@@ -28,7 +28,6 @@ from .mission.montecarlo import (
     folder_lock,
     output_folder,
     run_montecarlo,
-    write_json_atomic,
 )
 from .mission.scenario import Scenario, load_scenario
 from .opening import solve_opening
@@ -44,7 +43,7 @@ from .output.plots import (
     save_figure,
 )
 from .output.reports import compare_report, sensitivity_report, validation_report
-from .output.tables import RowWriter, prepare_output, write_outputs, write_rows, write_text
+from .output.tables import RowWriter, prepare_output, write_json, write_outputs, write_rows, write_text
 from .output.text import opening_record
 from .paper import FIGURES, TEST_WEIGHTS_LB
 from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
@@ -447,7 +446,7 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
     with folder_lock(directory):
         paths, carp_found, result = run_montecarlo(scenario, samples, seed, directory, scheduler, resume, workers,
                                                    progress, output_format=output_format)
-        paths["summary"] = write_json_atomic(directory / "summary.json", {"carp": carp_found, **result})
+        paths["summary"] = write_json(directory / "summary.json", {"carp": carp_found, **result})
         impacts = impact_arrays(finished_samples(directory, samples, output_format))
         outlines = ellipse_outlines(result)
         name = Path(scenario.path).name

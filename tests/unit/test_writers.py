@@ -50,7 +50,8 @@ def test_a_full_disk_while_writing_text_or_json(tmp_path, monkeypatch):
 
 @needs_dev_full
 def test_dev_full_behind_each_writer(tmp_path):
-    for name in ("rows.csv", "report.md", "summary.json", "figure.png", "impacts.kml"):
+    # JSON is written to a temporary file and renamed: the disk fills under the temporary name.
+    for name in ("rows.csv", "report.md", ".summary.json.tmp", "figure.png", "impacts.kml"):
         (tmp_path / name).symlink_to(FULL_DISK)
     with pytest.raises(InputError, match="rows.csv: No space left on device"):
         write_rows(tmp_path / "rows.csv", ["a"], [{"a": "x" * 100000}])

@@ -58,7 +58,7 @@ import pyarrow.parquet as pq
 
 from ..coupling.scripts import jsbsim_root
 from ..errors import InputError, Limit
-from ..output.tables import RowWriter, json_ready, prepare_output
+from ..output.tables import RowWriter, prepare_output, write_json
 from .carp import SAMPLE_COLUMNS, find_carp, run_samples
 from .dispersion import dispersion
 from .scenario import fingerprint
@@ -373,37 +373,6 @@ def folder_lock(directory):
 
 
 # -- run.json --------------------------------------------------------------------------------------------------
-
-
-def write_json_atomic(path, value):
-    """Write ``value`` as JSON (non-finite numbers as null) to a temporary file and rename it to ``path``.
-
-    Parameters
-    ----------
-    path : Path
-        The file.
-    value : object
-        Dicts, lists, numbers, strings.
-
-    Returns
-    -------
-    Path
-        ``path``.
-
-    Raises
-    ------
-    InputError
-        If the file cannot be written.
-    """
-    temporary = path.with_name(f".{path.name}.tmp")
-    try:
-        temporary.write_text(json.dumps(json_ready(value), indent=2, allow_nan=False) + "\n")
-        os.replace(temporary, path)
-    except OSError as error:
-        with contextlib.suppress(OSError):
-            temporary.unlink()
-        raise InputError(f"cannot write {path}: {error.strerror}") from None
-    return path
 
 
 def read_run(path):
@@ -841,7 +810,7 @@ def run_montecarlo(scenario, samples, seed, output, scheduler=None, resume=False
                 carp = find_carp(scenario)
                 if carp["status"] != "ok":
                     raise InputError(f"the computed air release point {carp['status']}")
-            run_path = write_json_atomic(directory / RUN_FILE, {**identity, "scenario": scenario.path,
+            run_path = write_json(directory / RUN_FILE, {**identity, "scenario": scenario.path,
                                                                 "samples": samples, "carp": carp})
             with store.writer() as write:
                 _run(scenario, carp, seed, missing, finished, write, progress, client, store.path)

@@ -6,9 +6,11 @@ file, and writes no NaN or inf: a value that is not finite is an empty CSV
 cell or a JSON null.
 """
 
+import contextlib
 import csv
 import json
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -233,7 +235,10 @@ def write_text(path, text):
 
 
 def write_json(path, value):
-    """Write ``value`` as an indented JSON file (:func:`json_text`).
+    """Write ``value`` as an indented JSON file (:func:`json_text`), whole or not at all.
+
+    The text goes to a temporary file beside ``path``, which is then renamed: a
+    kill or a full disk never leaves a half-written file under the name.
 
     Parameters
     ----------
@@ -252,7 +257,16 @@ def write_json(path, value):
     InputError
         If the file cannot be written.
     """
-    return write_text(path, json_text(value) + "\n")
+    path = Path(path)
+    temporary = path.with_name(f".{path.name}.tmp")
+    try:
+        temporary.write_text(json_text(value) + "\n")
+        os.replace(temporary, path)
+    except OSError as error:
+        with contextlib.suppress(OSError):
+            temporary.unlink()
+        raise cannot_write(path, error) from None
+    return path
 
 
 def write_outputs(result, directory, plot=True):
