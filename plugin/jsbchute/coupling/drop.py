@@ -777,10 +777,11 @@ class _Simulation:
         direction of ``parachute-normal``: against the part of gravity normal
         to the path.
         """
-        T, rho, write = self.coming_T, self.read.density(), self.write
-        write.drag_area(self.schedule.drag_area_ft2(T))
-        write.air_mass(self.schedule.air_mass_slugs(T, rho))
-        write.air_mass_rate(self.schedule.air_mass_rate_slugs_per_s(T, rho))
+        write = self.write
+        _, drag_area, air_mass, air_mass_rate = self.schedule.evaluate(self.coming_T, self.read.density())
+        write.drag_area(float(drag_area))
+        write.air_mass(float(air_mass))
+        write.air_mass_rate(float(air_mass_rate))
         north, east, down, speed = self._air_velocity()
         sin_path = down / speed
         normal = (-sin_path * north / speed, -sin_path * east / speed, 1.0 - sin_path * down / speed)

@@ -104,13 +104,11 @@ def _rates(case, T, v, gamma, t_f):
     schedule = InflationSchedule(case.drag_area, case.diameter, t_f, case.n,
                                  start_area_fraction=case.start_area_fraction,
                                  end_area_fraction=case.end_area_fraction, start_drag_area_ft2=case.start_drag_area)
-    s = schedule.area_fraction(T)
     rho, D_o = case.density, case.diameter
-    added_mass = schedule.air_mass_slugs(T, rho)
-    added_mass_rate = schedule.air_mass_rate_slugs_per_s(T, rho)
+    s, drag_area, added_mass, added_mass_rate = schedule.evaluate(T, rho)
     solid_mass = case.payload_mass + case.canopy_mass
     total_mass = solid_mass + added_mass
-    drag = 0.5 * rho * schedule.drag_area_ft2(T) * v**2
+    drag = 0.5 * rho * drag_area * v**2
     dv_dt = (solid_mass * case.g * np.sin(gamma) - drag - added_mass_rate * v) / total_mass
     dgamma_dt = solid_mass * case.g * np.cos(gamma) / (total_mass * v)
     inflow = (1.0 + 2.2 * case.c * s - s) * v * np.pi * inlet_diameter(D_o, case.line_length, s) ** 2 / 4.0

@@ -61,6 +61,40 @@ class InflationSchedule:
     end_area_fraction: object = 1.0
     start_drag_area_ft2: object = 0.0
 
+    def evaluate(self, T, density):
+        """Area fraction s [-], drag area [ft^2], air mass [slug] and its rate [slug/s] at T, in one pass.
+
+        The same values as :meth:`area_fraction`, :meth:`drag_area_ft2`,
+        :meth:`air_mass_slugs` and :meth:`air_mass_rate_slugs_per_s`, with the
+        growth T^n computed once (the numerical solver calls this in its
+        innermost loop).
+
+        Parameters
+        ----------
+        T : array_like
+            Dimensionless time t / t_f [-].
+        density : array_like
+            Air density rho [slug/ft^3].
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+        """
+        T = np.asarray(T, dtype=float)
+        clipped = np.clip(T, 0.0, 1.0)
+        growth = clipped**self.area_exponent
+        s0, s1, d0 = self.start_area_fraction, self.end_area_fraction, self.start_drag_area_ft2
+        s = s0 + (s1 - s0) * growth
+        drag_area = d0 + (self.drag_area_max_ft2 - d0) * growth
+        if not self.air_masses:
+            zero = np.zeros(np.broadcast_shapes(s.shape, np.shape(density)))
+            return s, drag_area, zero, zero
+        D_o = self.diameter_ft
+        mass = included_mass(density, D_o, s) + apparent_mass(density, D_o, s)
+        growth_rate = np.where(T <= 1.0, self.area_exponent * clipped ** (self.area_exponent - 1.0), 0.0)
+        slope = included_mass_slope(density, D_o, s) + apparent_mass_slope(density, D_o, s)
+        return s, drag_area, mass, slope * (s1 - s0) * growth_rate / self.filling_time_s
+
     def _growth(self, T):
         """x = T^n, held at 1 from T = 1 on [-]."""
         return np.clip(T, 0.0, 1.0) ** self.area_exponent
