@@ -5,8 +5,11 @@ on one line of stderr with exit status 2.
 """
 
 import argparse
+import importlib.abc
 import json
+import signal
 import sys
+import threading
 from pathlib import Path
 
 from . import commands
@@ -63,8 +66,11 @@ def _opening_parser(subparsers):
     parser.add_argument("--solver", choices=THEORIES, default="closed",
                         help="closed: the paper's eqns 10-13 (default); numerical: eqns 1 and 3 integrated")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
-    parser.add_argument("--cases", help="CSV of cases to solve as a batch (see the README for its columns)")
-    parser.add_argument("--output", help="with --cases: the CSV to write")
+    parser.add_argument("--cases", help="a batch: the cases to solve, a .csv or .parquet (.pq) file "
+                        "(see the README for its columns)")
+    parser.add_argument("--output", help="with --cases: the results to write, .csv or .parquet (.pq)")
+    parser.add_argument("--encoding", help="with --cases: the CSV's text encoding if not UTF-8 (or UTF-16/32 with "
+                        "a byte-order mark), a Python codec name such as latin-1 or cp1252")
     parser.set_defaults(run=_run_opening)
 
 
@@ -81,13 +87,72 @@ def _porosity(text):
         raise InputError(f"porosity = {text!r} is not a number nor one of {accepted}") from None
 
 
+#: The options of one opening, which a batch takes from its cases file instead.
+_SINGLE_OPENING_OPTIONS = {"--weight": "weight", "--altitude": "altitude", "--sigma": "sigma", "--velocity": "velocity",
+                           "--diameter": "diameter", "--porosity": "porosity", "--line-length": "line_length",
+                           "--json": "json"}
+
+
+def _raise_keyboard_interrupt(signal_number, frame):
+    raise KeyboardInterrupt
+
+
+class _NoPandas(importlib.abc.MetaPathFinder):
+    """An import finder for which pandas is not installed."""
+
+    def find_spec(self, name, path, target=None):
+        if name == "pandas":
+            raise ModuleNotFoundError("pandas is not used by the batch", name=name)
+
+
+def _spare_pandas_import():
+    """Have pyarrow take pandas for absent, unless already imported: a batch from files uses none.
+
+    pyarrow looks for pandas once per process, at its first conversion of a
+    Python value, and imports it if installed (half a second, longer than
+    solving 100,000 cases); pyarrow still imports it when asked for pandas.
+    """
+    if "pandas" in sys.modules:
+        return
+    import pyarrow
+
+    finder = _NoPandas()
+    sys.meta_path.insert(0, finder)
+    try:
+        pyarrow.scalar(0)
+    finally:
+        sys.meta_path.remove(finder)
+
+
+def _run_batch(args):
+    """--cases FILE --output FILE; a SIGTERM stops it as Ctrl-C does, keeping the rows solved."""
+    if not args.output:
+        raise InputError("--cases needs --output, the file to write (.csv, .parquet or .pq)")
+    given = [flag for flag, name in _SINGLE_OPENING_OPTIONS.items() if getattr(args, name) not in (None, False)]
+    if given:
+        raise InputError(f"{', '.join(given)} cannot be given with --cases: a batch takes every input from its file")
+    in_main_thread = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGTERM, _raise_keyboard_interrupt) if in_main_thread else None
+    _spare_pandas_import()
+    try:
+        total, ok = commands.opening_batch(args.cases, args.output, args.solver, args.encoding)
+    except KeyboardInterrupt as stop:
+        print(f"jsbchute opening: {stop or 'interrupted before any row was solved; nothing was written'}",
+              file=sys.stderr)
+        return 130
+    finally:
+        if in_main_thread:
+            signal.signal(signal.SIGTERM, previous)
+    print(f"solved {ok} of {total} cases; wrote {args.output}", file=sys.stderr)
+    return 0
+
+
 def _run_opening(args):
     if args.cases:
-        if not args.output:
-            raise InputError("--cases needs --output, the CSV file to write")
-        total, ok = commands.opening_batch(args.cases, args.output, args.solver)
-        print(f"solved {ok} of {total} cases; wrote {args.output}", file=sys.stderr)
-        return 0
+        return _run_batch(args)
+    for flag, value in (("--output", args.output), ("--encoding", args.encoding)):
+        if value is not None:
+            raise InputError(f"{flag} applies to a batch (--cases FILE --output FILE); one opening is printed")
     required = {"--weight": args.weight, "--velocity": args.velocity, "--diameter": args.diameter}
     missing = [flag for flag, value in required.items() if value is None]
     if args.altitude is None and args.sigma is None:

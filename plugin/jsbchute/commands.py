@@ -14,7 +14,6 @@ Examples
 (0.732, 3198)
 """
 
-import csv
 from pathlib import Path
 
 import numpy as np
@@ -26,8 +25,7 @@ from .mission.carp import find_carp
 from .mission.dispersion import MIN_IMPACTS, ellipse_outlines, impact_arrays, outline_positions
 from .mission.montecarlo import finished_samples, run_montecarlo
 from .mission.scenario import Scenario, load_scenario
-from .opening import solve_opening
-from .opening.batch import RESULT_COLUMNS, check_columns, solve_cases
+from .opening import get_model, solve_opening
 from .output.kml import write_kml
 from .output.plots import (
     plot_altitude_study,
@@ -96,36 +94,60 @@ def opening(weight_lb, velocity_fps, diameter_ft, porosity, *, altitude_ft=None,
     return opening_record(solution, inputs)
 
 
-def opening_batch(cases_path, output_path, solver="closed"):
-    """``jsbchute opening --cases``: solve a CSV of cases, each bad row with its reason.
+def opening_batch(cases_path, output_path, solver="closed", encoding=None):
+    """``jsbchute opening --cases``: solve a file of cases chunk by chunk, each bad row with its reason.
 
     Parameters
     ----------
     cases_path : str or Path
-        The cases (see :mod:`jsbchute.opening.batch` for the columns).
+        The cases, CSV (``.csv``) or Parquet (``.parquet``, ``.pq``); the
+        columns are :mod:`jsbchute.opening.batch`'s.
     output_path : str or Path
-        The CSV written: the inputs and the results.
+        The file written, CSV or Parquet by its extension: the cases' columns
+        as read, then the results. It is written beside itself under a
+        temporary name and appears only when every row is solved.
     solver : {"closed", "numerical"}
         The opening model.
+    encoding : str, optional
+        The CSV's encoding (see :class:`~jsbchute.output.casefiles.CaseReader`).
 
     Returns
     -------
     tuple of int
         The rows, and the rows solved.
+
+    Raises
+    ------
+    InputError
+        For a file that cannot be read or written, or columns that are refused.
+    jsbchute.output.casefiles.BatchInterrupted
+        On Ctrl-C (a KeyboardInterrupt): the rows solved so far are kept in
+        ``NAME.partial.EXT`` beside the output (its message says how many and
+        where), or nothing is kept if none was.
     """
-    try:
-        with open(cases_path, newline="") as handle:
-            reader = csv.DictReader(handle)
-            records = list(reader)
-            fieldnames = list(reader.fieldnames or [])
-    except OSError as error:
-        raise InputError(f"cannot read cases file {cases_path}: {error.strerror}") from None
-    check_columns(fieldnames)
-    results = solve_cases(records, solver)
-    with RowWriter(output_path, fieldnames + list(RESULT_COLUMNS)) as writer:
-        for record, result in zip(records, results):
-            writer.write({**record, **result})
-    return len(results), sum(result["status"] == "ok" for result in results)
+    # Here, not at the top: pyarrow is imported by the batch only, not by every command.
+    from .opening.batch import append_results, check_columns, solve_table, solved_rows
+    from .output.casefiles import BatchInterrupted, CaseReader, CaseWriter
+
+    get_model(solver)
+    reader = CaseReader(cases_path, encoding)
+    check_columns(reader.column_names, f"cases file {cases_path}")
+    total = solved = 0
+    with CaseWriter(output_path, source=cases_path) as writer:
+        try:
+            for chunk in reader:
+                results = solve_table(chunk.table, solver, chunk.row_reasons)
+                writer.write(append_results(chunk.table, results))
+                total += results.num_rows
+                solved += solved_rows(results)
+        except KeyboardInterrupt:
+            rows, path = writer.keep_partial()
+            kept = f"the first {rows} rows of {cases_path} are solved in {path}" if path else "no row was solved"
+            output = (f"{output_path} is from an earlier run, left as it was" if Path(output_path).exists()
+                      else f"{output_path} was not written")
+            raise BatchInterrupted(f"interrupted: {kept}; {output}", rows, path) from None
+        writer.finish()
+    return total, solved
 
 
 def tables(solver="closed"):

@@ -1,16 +1,46 @@
-"""Batch openings from the records of a cases file: each bad row gets its reason, the rest are solved."""
+"""Batch openings from a table of cases: each bad row gets its reason, the rest are solved.
+
+The cases are the columns :data:`REQUIRED_COLUMNS` (``sigma`` may replace
+``altitude_ft``) and optionally :data:`OPTIONAL_COLUMNS` of an Arrow table, a
+pandas DataFrame or a mapping of column names to sequences, in the paper's
+units (lb, ft, ft/s). Cells may be numbers or text (the cells of a CSV file);
+a blank or null cell is missing. Other columns are passed through unchanged;
+columns named like the results (:data:`RESULT_COLUMNS`) and duplicate names
+are refused, so that no value of the user's is overwritten. The rows are
+solved vectorised, :data:`CHUNK_ROWS` at a time.
+
+Examples
+--------
+>>> import pyarrow as pa
+>>> cases = pa.table({"drop": ["a", "b"], "weight_lb": [200, -1], "altitude_ft": [13000, 13000],
+...                   "velocity_fps": [250, 250], "diameter_ft": [28, 28], "cd": [0.75, 0.75],
+...                   "porosity": [0.05, 0.05], "max_diameter_ratio": [0.70, 0.70]})
+>>> solved = solve_cases(cases)
+>>> solved.column_names[:2], solved.column("status").to_pylist()
+(['drop', 'weight_lb'], ['ok', 'weight_lb = -1 lb is outside the accepted range (0, inf) lb'])
+>>> round(solved.column("filling_time_s")[0].as_py(), 3), solved.column("filling_time_s")[1].as_py()
+(0.732, None)
+"""
+
+import sys
+from collections import Counter
+from collections.abc import Mapping
 
 import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
 
 from ..errors import InputError
 from ..physics.atmosphere import ALTITUDE_LIMIT, SIGMA_LIMIT, density_ratio
 from ..physics.canopy import CD_LIMIT, DIAMETER_LIMIT, DIAMETER_RATIO_LIMIT, LINE_LENGTH_LIMIT, Canopy
 from ..physics.porosity import POROSITY_LIMIT
-from . import solve_opening
+from . import get_model, solve_opening
 from .model import VELOCITY_LIMIT, WEIGHT_LIMIT
 
 REQUIRED_COLUMNS = ("weight_lb", "altitude_ft", "velocity_fps", "diameter_ft", "cd", "porosity", "max_diameter_ratio")
 OPTIONAL_COLUMNS = ("line_length_ft", "sigma")
+CASE_COLUMNS = REQUIRED_COLUMNS + OPTIONAL_COLUMNS
+#: The results, after the cases' own columns: floats (null where not solved), then the row's status.
 RESULT_COLUMNS = ("filling_time_s", "peak_force_lbs", "peak_time_s", "opening_force_coefficient",
                   "filling_distance_ft", "status")
 LIMITS = {
@@ -24,77 +54,284 @@ LIMITS = {
     "line_length_ft": LINE_LENGTH_LIMIT,
     "sigma": SIGMA_LIMIT,
 }
+#: Rows solved at a time: the solver's arrays of a chunk stay within a few tens of MB.
+CHUNK_ROWS = 65_536
+OK = "ok"
+NOT_FILLED = "does not fill: eqn 12 has no root (the load slows before the canopy fills)"
 
 
-def _numbers(records, column):
-    """The column as floats (NaN where empty), and the reason per unparsable cell."""
-    values = np.full(len(records), np.nan)
-    reasons = [""] * len(records)
-    for i, record in enumerate(records):
-        text = (record.get(column) or "").strip()
-        if not text:
-            continue
-        try:
-            values[i] = float(text)
-        except ValueError:
-            reasons[i] = f"{column} = {text!r} is not a number"
-    return values, reasons
+def check_columns(names, subject="the cases table"):
+    """Refuse a header the batch cannot solve without guessing.
 
+    Parameters
+    ----------
+    names : sequence of str
+        The column names, in order.
+    subject : str
+        What the columns belong to, for the message (such as ``"cases file cases.csv"``).
 
-def check_columns(fieldnames):
-    """Raise :class:`InputError` if a required column is missing."""
-    missing = [c for c in REQUIRED_COLUMNS if c not in fieldnames]
-    if "sigma" in fieldnames and "altitude_ft" in missing:
+    Raises
+    ------
+    InputError
+        If a name appears twice, a name is one of :data:`RESULT_COLUMNS`, or
+        a required column is missing (with a hint when a name differs from it
+        only by case or spaces, or when the header is one field with another
+        separator than the comma).
+
+    Examples
+    --------
+    >>> check_columns(["weight_lb", "weight_lb"])
+    Traceback (most recent call last):
+    ...
+    jsbchute.errors.InputError: the cases table: the header names 'weight_lb' 2 times; each column name must appear once
+    """
+    names = [str(name) for name in names]
+    repeated = {name: count for name, count in Counter(names).items() if count > 1}
+    if repeated:
+        listed = ", ".join(f"{name!r} {count} times" for name, count in repeated.items())
+        raise InputError(f"{subject}: the header names {listed}; each column name must appear once")
+    reserved = [name for name in names if name in RESULT_COLUMNS]
+    if reserved:
+        raise InputError(f"{subject}: column(s) {', '.join(reserved)} are named like the results; rename them "
+                         f"(the results are added as {', '.join(RESULT_COLUMNS)})")
+    missing = [name for name in REQUIRED_COLUMNS if name not in names]
+    if "sigma" in names and "altitude_ft" in missing:
         missing.remove("altitude_ft")
     if missing:
-        raise InputError(
-            f"cases file lacks the column(s) {', '.join(missing)}; required: {', '.join(REQUIRED_COLUMNS)}"
-            f" (sigma may replace altitude_ft); optional: {', '.join(OPTIONAL_COLUMNS)}"
-        )
+        raise InputError(f"{subject} lacks the column(s) {', '.join(missing)}; required: {', '.join(REQUIRED_COLUMNS)}"
+                         f" (sigma may replace altitude_ft); optional: {', '.join(OPTIONAL_COLUMNS)}"
+                         f"{_header_hint(names, missing)}")
 
 
-def solve_cases(records, solver="closed"):
-    """Solve the cases in ``records`` (dicts of CSV cells); one result dict per record."""
-    if not records:
-        return []
-    check_columns(records[0].keys())
-    n = len(records)
-    status = [""] * n
-    columns = {}
-    for column in REQUIRED_COLUMNS + OPTIONAL_COLUMNS:
-        values, reasons = _numbers(records, column)
-        columns[column] = values
-        status = [s or r for s, r in zip(status, reasons)]
-    sigma_given = ~np.isnan(columns["sigma"])
-    line_given = ~np.isnan(columns["line_length_ft"])
-    for column, limit in LIMITS.items():
-        values = columns[column]
-        if column == "sigma":
-            applies = sigma_given
-        elif column == "altitude_ft":
-            applies = ~sigma_given
-        elif column == "line_length_ft":
-            applies = line_given
+def _header_hint(names, missing):
+    """Why the columns may look missing: a name with other case or spaces, or a header of one field."""
+    near = [name for name in names if name.strip().lower() in missing and name not in missing]
+    if near:
+        return f" (the header has {', '.join(repr(name) for name in near)}: names must match exactly)"
+    if len(names) == 1 and any(separator in names[0] for separator in ";\t|"):
+        return f" (the header is one field, {names[0][:60]!r}: the columns must be separated by commas)"
+    return ""
+
+
+def _floats(column, name):
+    """The cells of one case column as floats, which are missing, and why a given cell is not a number.
+
+    Parameters
+    ----------
+    column : pyarrow.Array or pyarrow.ChunkedArray
+        Numbers, or text (surrounding spaces are ignored; a blank cell is missing).
+    name : str
+        The column's name, for the reasons.
+
+    Returns
+    -------
+    values : numpy.ndarray of float
+        NaN where missing or not a finite number.
+    missing : numpy.ndarray of bool
+        Null, blank, or NaN in a float column (how pandas writes a missing value).
+    reasons : dict of int to str
+        Per row whose cell is there but is not a finite number.
+    """
+    if isinstance(column, pa.ChunkedArray):
+        column = column.combine_chunks()
+    if pa.types.is_dictionary(column.type):
+        column = column.dictionary_decode()
+    kind = column.type
+    reasons = {}
+    if pa.types.is_null(kind):
+        return np.full(len(column), np.nan), np.ones(len(column), bool), reasons
+    if pa.types.is_string(kind) or pa.types.is_large_string(kind) or pa.types.is_string_view(kind):
+        text = pc.utf8_trim_whitespace(column)
+        text = pc.if_else(pc.equal(pc.utf8_length(text), 0), pa.scalar(None, text.type), text)
+        missing = text.is_null().to_numpy(zero_copy_only=False)
+        try:
+            values = pc.cast(text, pa.float64()).to_numpy(zero_copy_only=False)
+        except pa.ArrowInvalid:  # a cell that is not a number: Python's reading of each cell, as the CSV module's
+            values = np.full(len(text), np.nan)
+            for row, cell in enumerate(text.to_pylist()):
+                if cell is not None:
+                    try:
+                        values[row] = float(cell)
+                    except ValueError:
+                        reasons[row] = f"{name} = {cell!r} is not a number"
+        odd = ~missing & ~np.isfinite(values)
+        for row in np.flatnonzero(odd):
+            reasons.setdefault(int(row), f"{name} = {text[row].as_py()!r} is not a finite number")
+    elif pa.types.is_integer(kind) or pa.types.is_floating(kind) or pa.types.is_decimal(kind):
+        values = pc.cast(column, pa.float64()).to_numpy(zero_copy_only=False)
+        missing = column.is_null().to_numpy(zero_copy_only=False) | np.isnan(values)
+        for row in np.flatnonzero(np.isinf(values)):
+            reasons[int(row)] = f"{name} = {values[row]} is not a finite number"
+    else:
+        raise InputError(f"column {name} holds {kind} values, not numbers")
+    infinite = ~missing & ~np.isfinite(values)
+    if infinite.any():
+        values = np.where(infinite, np.nan, values)  # a copy: Arrow's are read-only
+    return values, missing, reasons
+
+
+def solve_table(table, solver="closed", row_reasons=None):
+    """The results of each row of an Arrow table of cases (one chunk: the rows are solved at once).
+
+    Parameters
+    ----------
+    table : pyarrow.Table
+        The cases; the columns are not checked here (see :func:`check_columns`).
+    solver : str
+        The opening model (a key of :data:`jsbchute.opening.MODELS`).
+    row_reasons : pyarrow.Array of str, optional
+        Per row, a reason found before (a ragged row of a file) or null; such
+        rows are not solved and get it as their status.
+
+    Returns
+    -------
+    pyarrow.Table
+        The :data:`RESULT_COLUMNS`, one row per case: the results (null where
+        not solved, never NaN or inf), and the status, ``"ok"`` or why not.
+    """
+    n = table.num_rows
+    columns, missing, reasons = {}, {}, {}
+    if row_reasons is not None:
+        reasons.update((int(row), reason) for row, reason in
+                       zip(np.flatnonzero(row_reasons.is_valid().to_numpy(zero_copy_only=False)),
+                           row_reasons.drop_null().to_pylist()))
+    for name in CASE_COLUMNS:
+        if name in table.column_names:
+            columns[name], missing[name], cell_reasons = _floats(table.column(name), name)
+            for row, reason in cell_reasons.items():
+                reasons.setdefault(row, reason)
         else:
-            applies = np.ones(n, bool)
-        bad = applies & limit.violated(values)
-        for i in np.flatnonzero(bad):
-            if not status[i]:
-                status[i] = (f"{column} is missing" if np.isnan(values[i]) else limit.message(column, values[i]))
-    valid = np.array([not s for s in status])
-    results = [dict(zip(RESULT_COLUMNS[:-1], [None] * 5), status=s) for s in status]
-    if valid.any():
-        pick = {column: values[valid] for column, values in columns.items()}
-        sigma = np.where(sigma_given[valid], pick["sigma"],
-                         density_ratio(np.where(sigma_given[valid], 0.0, pick["altitude_ft"])))
+            columns[name], missing[name] = np.full(n, np.nan), np.ones(n, bool)
+    sigma_given, line_given = ~missing["sigma"], ~missing["line_length_ft"]
+    applies = {"sigma": sigma_given, "altitude_ft": ~sigma_given, "line_length_ft": line_given}
+    spoiled = np.zeros(n, bool)
+    spoiled[list(reasons)] = True
+    for name, limit in LIMITS.items():
+        values = columns[name]
+        bad = limit.violated(values) & ~spoiled
+        if name in applies:
+            bad &= applies[name]
+        for row in np.flatnonzero(bad):
+            reasons[int(row)] = f"{name} is missing" if missing[name][row] else limit.message(name, values[row])
+        spoiled |= bad
+    solved, results = ~spoiled, {name: np.full(n, np.nan) for name in RESULT_COLUMNS[:-1]}
+    filled = np.zeros(n, bool)
+    if solved.any():
+        pick = {name: values[solved] for name, values in columns.items()}
+        sigma = np.where(sigma_given[solved], pick["sigma"],
+                         density_ratio(np.where(sigma_given[solved], 0.0, pick["altitude_ft"])))
         canopy = Canopy(pick["diameter_ft"], pick["cd"], pick["max_diameter_ratio"],
-                        np.where(line_given[valid], pick["line_length_ft"], pick["diameter_ft"]))
-        solution = solve_opening(pick["weight_lb"], pick["velocity_fps"], canopy, pick["porosity"],
-                                 sigma=sigma, solver=solver)
-        for k, i in enumerate(np.flatnonzero(valid)):
-            if solution.fills[k]:
-                results[i] = {name: float(getattr(solution, name)[k]) for name in RESULT_COLUMNS[:-1]}
-                results[i]["status"] = "ok"
-            else:
-                results[i]["status"] = "does not fill: eqn 12 has no root (the load slows before the canopy fills)"
-    return results
+                        np.where(line_given[solved], pick["line_length_ft"], pick["diameter_ft"]))
+        with np.errstate(all="ignore"):  # a case that does not fill gives NaN here, and gets its status
+            solution = solve_opening(pick["weight_lb"], pick["velocity_fps"], canopy, pick["porosity"],
+                                     sigma=sigma, solver=solver)
+        finite = solution.fills.copy()
+        for name, values in results.items():
+            values[solved] = getattr(solution, name)
+            finite &= np.isfinite(values[solved])
+        filled[solved] = finite
+        for row in np.flatnonzero(solved)[solution.fills & ~finite]:
+            reasons[int(row)] = "not solved: a result is not finite at these inputs"
+    messages = [OK, NOT_FILLED] + [reasons[row] for row in sorted(reasons)]
+    codes = np.where(filled, 0, 1).astype(np.int32)
+    codes[sorted(reasons)] = np.arange(2, len(messages), dtype=np.int32)
+    arrays = [pa.array(results[name], mask=~filled) for name in RESULT_COLUMNS[:-1]]
+    arrays.append(pa.array(messages, pa.string()).take(pa.array(codes)))
+    return pa.table(arrays, names=list(RESULT_COLUMNS))
+
+
+def _is_data_frame(cases):
+    """Whether ``cases`` is a pandas DataFrame, without importing pandas (a DataFrame implies it is)."""
+    pandas = sys.modules.get("pandas")
+    return pandas is not None and isinstance(cases, pandas.DataFrame)
+
+
+def _frame_column(series):
+    """One column of a DataFrame as an Arrow array; a column of mixed cells (numbers and text) as text."""
+    try:
+        return pa.array(series, from_pandas=True)
+    except (pa.ArrowInvalid, pa.ArrowTypeError):
+        return pa.array(series.astype("string"), from_pandas=True)
+
+
+def solve_cases(cases, solver="closed"):
+    """Solve a table of cases; the same kind of table back, with the results after the cases' columns.
+
+    Parameters
+    ----------
+    cases : pyarrow.Table, pandas.DataFrame or mapping of str to sequence
+        The cases, one per row (see the module's description for the columns).
+    solver : str
+        The opening model (a key of :data:`jsbchute.opening.MODELS`).
+
+    Returns
+    -------
+    pyarrow.Table or pandas.DataFrame
+        A copy of ``cases`` with the :data:`RESULT_COLUMNS` added: an Arrow
+        table for a table or a mapping (results null where not solved), a
+        DataFrame with the same index for a DataFrame (NaN where not solved).
+        The status is ``"ok"`` or the reason the row was not solved.
+
+    Raises
+    ------
+    InputError
+        If the columns are refused (see :func:`check_columns`), a case
+        column holds values that are neither numbers nor text, or the solver
+        is not known.
+    """
+    get_model(solver)
+    if _is_data_frame(cases):
+        check_columns(cases.columns)
+        table = pa.table({name: _frame_column(cases[name]) for name in CASE_COLUMNS if name in cases.columns})
+        results = _solve_in_chunks(table, solver)
+        solved = cases.copy()
+        for name in RESULT_COLUMNS:
+            solved[name] = results.column(name).to_numpy(zero_copy_only=False)
+        return solved
+    if isinstance(cases, Mapping):
+        cases = pa.table(dict(cases))
+    if not isinstance(cases, pa.Table):
+        raise InputError(f"cases of type {type(cases).__name__} are not accepted; accepted: a pyarrow.Table, "
+                         "a pandas.DataFrame or a mapping of column names to sequences")
+    check_columns(cases.column_names)
+    return append_results(cases, _solve_in_chunks(cases, solver))
+
+
+def append_results(table, results):
+    """``table`` with the columns of ``results`` added after its own.
+
+    Parameters
+    ----------
+    table : pyarrow.Table
+        The cases.
+    results : pyarrow.Table
+        Their results, as :func:`solve_table` gives them (as many rows).
+
+    Returns
+    -------
+    pyarrow.Table
+    """
+    for name, column in zip(results.column_names, results.columns):
+        table = table.append_column(name, column)
+    return table
+
+
+def solved_rows(results):
+    """How many rows of ``results`` (from :func:`solve_table`) are solved.
+
+    Parameters
+    ----------
+    results : pyarrow.Table
+        Results with their ``status`` column.
+
+    Returns
+    -------
+    int
+    """
+    return int(pc.sum(pc.equal(results.column("status"), OK)).as_py() or 0)
+
+
+def _solve_in_chunks(table, solver):
+    """:func:`solve_table` over the table :data:`CHUNK_ROWS` rows at a time."""
+    parts = [solve_table(table.slice(start, CHUNK_ROWS), solver) for start in range(0, table.num_rows, CHUNK_ROWS)]
+    return pa.concat_tables(parts) if parts else solve_table(table, solver)

@@ -1,0 +1,480 @@
+"""Case tables in and out of files: CSV and Parquet through Apache Arrow, chunk by chunk.
+
+:class:`CaseReader` reads a cases file in chunks (Arrow tables) in the file's
+order, and :class:`CaseWriter` writes the chunks of a results table to a
+temporary file beside the output, which becomes the output only when every
+chunk is written (:meth:`CaseWriter.finish`); an interrupted run keeps its
+finished chunks under a name that says so (:meth:`CaseWriter.keep_partial`).
+The format is the file's extension (:data:`FORMATS`). No physics here: what
+the columns mean is :mod:`jsbchute.opening.batch`'s.
+
+CSV files are read as spreadsheets write them: a UTF-8 byte-order mark, CRLF
+line ends, quoted fields (with commas, quotes or line breaks inside) and blank
+cells are taken as they come; UTF-16 and UTF-32 files with their byte-order
+mark are decoded; any other encoding is named with ``encoding`` (a Python codec
+name such as ``latin-1`` or ``cp1252``). Every CSV cell is read as text, as it
+is in the file, so that columns the batch does not use are written back
+unchanged; blank cells are null. A row with more or fewer fields than the
+header (a ragged row) is not dropped: it comes as a row of nulls with its
+reason (:attr:`CaseChunk.row_reasons`), in its place among the others.
+"""
+
+import codecs
+import os
+import re
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.csv as arrow_csv
+from pyarrow import parquet
+
+from ..errors import InputError
+
+#: The file formats by extension.
+FORMATS = {".csv": "csv", ".parquet": "parquet", ".pq": "parquet"}
+
+#: Bytes of CSV parsed per chunk: about 60,000 rows of a cases file of plain numbers.
+CSV_BLOCK_BYTES = 8 << 20
+
+#: Rows per chunk read from a Parquet file.
+PARQUET_CHUNK_ROWS = 65_536
+
+#: How much of a CSV file is looked at to recognise its encoding or a file that is no CSV [bytes].
+SNIFF_BYTES = 4096
+
+# Byte-order marks that name an encoding; UTF-32's first, as UTF-16's little-endian one is its prefix.
+_BYTE_ORDER_MARKS = ((codecs.BOM_UTF32_LE, "utf-32"), (codecs.BOM_UTF32_BE, "utf-32"),
+                     (codecs.BOM_UTF16_LE, "utf-16"), (codecs.BOM_UTF16_BE, "utf-16"))
+
+# The first bytes of files that are often given in place of a CSV, and what to do about them.
+_NOT_CSV = ((b"PAR1", "it is a Parquet file: give it a .parquet name"),
+            (b"PK\x03\x04", "it is a zip archive, such as an Excel workbook: save the sheet as CSV"),
+            (b"\xd0\xcf\x11\xe0", "it is an old Excel workbook (.xls): save the sheet as CSV"))
+
+_ENCODING_ADVICE = ("save it as UTF-8, or name its encoding with --encoding (for example latin-1 or cp1252 "
+                    "for a spreadsheet's 'CSV' on Windows)")
+
+
+def file_format(path, role):
+    """The format of ``path`` from its extension.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+    role : str
+        What the file is, for the message (``"cases file"``, ``"output"``).
+
+    Returns
+    -------
+    str
+        ``"csv"`` or ``"parquet"``.
+
+    Raises
+    ------
+    InputError
+        If the extension is not one of :data:`FORMATS`.
+
+    Examples
+    --------
+    >>> file_format("runs/cases.PQ", "cases file")
+    'parquet'
+    >>> file_format("cases.xlsx", "cases file")
+    Traceback (most recent call last):
+    ...
+    jsbchute.errors.InputError: cases file cases.xlsx: the extension '.xlsx' is not accepted; accepted: .csv, .parquet, .pq
+    """
+    suffix = Path(path).suffix.lower()
+    if suffix not in FORMATS:
+        named = f"the extension {suffix!r}" if suffix else "no extension"
+        raise InputError(f"{role} {path}: {named} is not accepted; accepted: {', '.join(FORMATS)}")
+    return FORMATS[suffix]
+
+
+@dataclass
+class CaseChunk:
+    """Consecutive rows of a cases file.
+
+    Attributes
+    ----------
+    table : pyarrow.Table
+        The rows, with the file's columns (text, from a CSV).
+    row_reasons : pyarrow.Array or None
+        Per row, why the file itself spoils it (a ragged row: its cells are
+        null), or null; None when no row of the chunk is spoiled.
+    """
+
+    table: pa.Table
+    row_reasons: pa.Array | None = None
+
+
+class CaseReader:
+    """A cases file, read in chunks in the file's order.
+
+    Opening it reads the header (and, for a CSV, recognises the encoding), so
+    that :attr:`column_names` can be checked before any row is read;
+    iterating gives :class:`CaseChunk` objects, at least one (empty for a file
+    with a header and no rows). Errors are :class:`InputError` of one line,
+    also those found in a later chunk (such as a byte that is not UTF-8).
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.csv``, ``.parquet`` or ``.pq`` file.
+    encoding : str, optional
+        The CSV's encoding, a Python codec name; default UTF-8 (with or without
+        a byte-order mark), or UTF-16 or UTF-32 where the file starts with
+        their byte-order mark.
+
+    Attributes
+    ----------
+    column_names : list of str
+        The header, in order (duplicates as they are).
+    schema : pyarrow.Schema
+        The types of the chunks' columns.
+    """
+
+    def __init__(self, path, encoding=None):
+        self.path = Path(path)
+        self.format = file_format(path, "cases file")
+        if encoding is not None and self.format != "csv":
+            raise InputError(f"--encoding applies to CSV files only; {self.path} is {self.format}")
+        if self.format == "csv":
+            self.encoding = self._csv_encoding(encoding)
+            self.schema = self._csv_schema()
+        else:
+            self._parquet = self._open_parquet()
+            self.schema = self._parquet.schema_arrow
+        self.column_names = list(self.schema.names)
+
+    def _problem(self, what):
+        return InputError(f"cases file {self.path}: {what}")
+
+    def _unreadable(self, error):
+        return InputError(f"cannot read cases file {self.path}: {error.strerror or error}")
+
+    def _csv_encoding(self, encoding):
+        """The encoding to read with: pyarrow's own UTF-8 (``"utf8"``) or a Python codec's name."""
+        try:
+            with open(self.path, "rb") as handle:
+                head = handle.read(SNIFF_BYTES)
+        except OSError as error:
+            raise self._unreadable(error) from None
+        if encoding is not None:
+            try:
+                name = codecs.lookup(encoding).name
+            except LookupError:
+                raise InputError(f"--encoding {encoding!r} is not an encoding Python knows; accepted: a codec "
+                                 "name such as utf-8, utf-16, latin-1 or cp1252") from None
+            return "utf8" if name == "utf-8" else name
+        for mark, name in _BYTE_ORDER_MARKS:
+            if head.startswith(mark):
+                return name
+        for magic, advice in _NOT_CSV:
+            if head.startswith(magic):
+                raise self._problem(f"is not a CSV file: {advice}")
+        if b"\x00" in head:
+            raise self._problem("has NUL bytes: it is UTF-16 or UTF-32 without a byte-order mark, or not text; "
+                                "name its encoding with --encoding (for example utf-16-le)")
+        return "utf8"
+
+    def _csv_options(self, column_types=None, block_size=CSV_BLOCK_BYTES, invalid_row=None):
+        # One thread: pyarrow numbers the rows only when it reads serially, and the ragged rows need it.
+        read = arrow_csv.ReadOptions(use_threads=False, block_size=block_size, encoding=self.encoding)
+        parse = arrow_csv.ParseOptions(newlines_in_values=True, invalid_row_handler=invalid_row or _skip)
+        # Text as it is: only a blank cell is null (not "NA", "null", ... which pyarrow takes for null by default).
+        convert = arrow_csv.ConvertOptions(column_types=column_types, strings_can_be_null=True, null_values=[""])
+        return {"read_options": read, "parse_options": parse, "convert_options": convert}
+
+    def _open_csv(self, **options):
+        try:
+            return arrow_csv.open_csv(self.path, **self._csv_options(**options))
+        except (pa.ArrowInvalid, UnicodeError, OSError) as error:
+            raise self._csv_error(error) from None
+
+    def _csv_schema(self):
+        """The header, from a first look at the file; every column is then read as text."""
+        self._header_only = False
+        try:
+            header = self._open_csv(block_size=1 << 20).schema.names
+        except InputError as error:
+            if "cannot infer number of columns" not in str(error):
+                raise
+            header, self._header_only = self._header_without_line_end(), True
+        return pa.schema([(name, pa.string()) for name in header])
+
+    def _header_without_line_end(self):
+        """The header of a file that is only a header with no line end (pyarrow's reader refuses it)."""
+        try:
+            text = self.path.read_bytes().decode("utf-8-sig" if self.encoding == "utf8" else self.encoding)
+            return arrow_csv.read_csv(pa.py_buffer((text + "\n").encode())).schema.names
+        except (pa.ArrowInvalid, OSError, UnicodeError) as error:
+            raise self._csv_error(error) from None
+
+    def _csv_error(self, error):
+        """One line for what pyarrow or the codec said about the file."""
+        message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        if isinstance(error, OSError) and error.strerror:
+            return self._unreadable(error)
+        if isinstance(error, UnicodeError) or "invalid UTF8" in message:
+            encoding = "UTF-8" if self.encoding == "utf8" else self.encoding
+            cell = re.search(r"column #(\d+): Row #(\d+)", message)
+            if isinstance(error, UnicodeDecodeError):
+                where = f"byte 0x{error.object[error.start]:02x}: {error.reason}"
+            elif cell and hasattr(self, "schema"):
+                where = f"row {cell[2]}, column {self.schema.names[int(cell[1])]}"
+            else:
+                where = message
+            return self._problem(f"is not valid {encoding} text ({where}): {_ENCODING_ADVICE}")
+        if "Empty CSV file" in message:
+            return self._problem("is empty: it needs a header line naming the columns")
+        return self._problem(f"cannot be read as CSV: {message}")
+
+    def _open_parquet(self):
+        try:
+            return parquet.ParquetFile(self.path)
+        except OSError as error:
+            if error.strerror:
+                raise self._unreadable(error) from None
+            raise self._problem(f"is not a Parquet file, or is damaged: {error}") from None
+        except pa.ArrowException as error:
+            raise self._problem(f"is not a Parquet file, or is damaged: {error}") from None
+
+    def __iter__(self):
+        chunks = self._csv_chunks() if self.format == "csv" else self._parquet_chunks()
+        count = 0
+        try:
+            for chunk in chunks:
+                count += 1
+                yield chunk
+        except (pa.ArrowInvalid, UnicodeError, OSError) as error:
+            raise (self._csv_error(error) if self.format == "csv" else self._problem(str(error))) from None
+        if count == 0:
+            yield CaseChunk(self.schema.empty_table())
+
+    def _parquet_chunks(self):
+        for batch in self._parquet.iter_batches(batch_size=PARQUET_CHUNK_ROWS):
+            yield CaseChunk(pa.Table.from_batches([batch], self.schema))
+
+    def _csv_chunks(self):
+        ragged = []  # (position among the data rows, reason), in the file's order
+
+        def record(row):
+            fields = "field" if row.actual_columns == 1 else "fields"
+            reason = f"row {row.number} has {row.actual_columns} {fields}, the header has {row.expected_columns}"
+            ragged.append((row.number - 2, reason))
+            return "skip"
+
+        if self._header_only:
+            return
+        types = dict(zip(self.schema.names, self.schema.types))
+        reader = self._open_csv(column_types=types, invalid_row=record)
+        placed = 0  # ragged rows handed out so far
+        position = 0  # data rows (good or ragged) handed out so far
+        for batch in reader:
+            table = pa.Table.from_batches([batch], self.schema)
+            # The ragged rows among this batch's span: pyarrow numbers them before it hands out the batch.
+            end = placed
+            while end < len(ragged) and ragged[end][0] < position + table.num_rows + (end - placed):
+                end += 1
+            chunk = _with_ragged_rows(table, ragged[placed:end], position)
+            placed, position = end, position + chunk.table.num_rows
+            yield chunk
+        if placed < len(ragged):
+            yield _with_ragged_rows(self.schema.empty_table(), ragged[placed:], position)
+
+
+def _skip(row):
+    """pyarrow's handler of a ragged row while only the header is wanted."""
+    return "skip"
+
+
+def _with_ragged_rows(table, ragged, start):
+    """``table`` with a row of nulls at each ragged row's place, and the reasons per row.
+
+    Parameters
+    ----------
+    table : pyarrow.Table
+        The good rows.
+    ragged : list of (int, str)
+        Each ragged row's position among all the data rows, and its reason.
+    start : int
+        The position of the chunk's first row.
+
+    Returns
+    -------
+    CaseChunk
+    """
+    if not ragged:
+        return CaseChunk(table)
+    rows = table.num_rows + len(ragged)
+    is_ragged = np.zeros(rows, bool)
+    is_ragged[[position - start for position, _ in ragged]] = True
+    take = np.zeros(rows, np.int64)
+    take[~is_ragged] = np.arange(table.num_rows)
+    spread = table.take(pa.array(take, mask=is_ragged))  # a null index gives a row of nulls
+    reasons = [None] * rows
+    for position, reason in ragged:
+        reasons[position - start] = reason
+    return CaseChunk(spread, pa.array(reasons, pa.string()))
+
+
+class BatchInterrupted(KeyboardInterrupt):
+    """A batch stopped by Ctrl-C (or SIGTERM); its message says what was kept and where.
+
+    Attributes
+    ----------
+    rows : int
+        The rows solved and kept (the first of the cases, in order).
+    path : Path or None
+        The file that holds them, or None when nothing was kept.
+    """
+
+    def __init__(self, message, rows=0, path=None):
+        super().__init__(message)
+        self.rows = rows
+        self.path = path
+
+
+class CaseWriter:
+    """A table written chunk by chunk to a temporary file beside ``path``; ``path`` when finished.
+
+    The temporary file is hidden (``.NAME.XXXX.tmp``), so that a run killed
+    outright never leaves a file that passes for finished results; an
+    existing ``path`` is replaced only by :meth:`finish`. Use it as a context
+    manager: leaving it before :meth:`finish` or :meth:`keep_partial` (by an
+    exception) deletes the temporary file.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.csv``, ``.parquet`` or ``.pq`` file, in an existing folder.
+    source : str or Path, optional
+        The file the rows come from, which must not be ``path``.
+
+    Attributes
+    ----------
+    rows : int
+        The rows written so far.
+    """
+
+    def __init__(self, path, source=None):
+        self.path = Path(path)
+        self.format = file_format(path, "output")
+        if self.path.is_dir():
+            raise InputError(f"output {self.path} is a folder; give a file name ending in {', '.join(FORMATS)}")
+        if source is not None and self.path.exists() and os.path.samefile(self.path, source):
+            raise InputError(f"output {self.path} is the cases file itself; give another name")
+        try:
+            handle, name = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
+        except OSError as error:
+            raise InputError(f"cannot write {self.path}: {error.strerror}") from None
+        self.temporary = Path(name)
+        self._file = os.fdopen(handle, "wb")
+        self._parquet = None
+        self._finished_bytes = 0  # the CSV's length after the last chunk counted in rows
+        self._settled = False  # finished, kept or discarded
+        self.rows = 0
+
+    @property
+    def partial_path(self):
+        """Where :meth:`keep_partial` puts the finished rows: ``NAME.partial.EXT`` beside ``path``."""
+        return self.path.with_name(f"{self.path.stem}.partial{self.path.suffix}")
+
+    def write(self, table):
+        """Append the rows of ``table`` (the same columns at every call).
+
+        Parameters
+        ----------
+        table : pyarrow.Table
+            The rows.
+
+        Raises
+        ------
+        InputError
+            If the file cannot be written (a full disk) or a column has no CSV form.
+        """
+        try:
+            if self.format == "csv":
+                header = self._finished_bytes == 0
+                arrow_csv.write_csv(table, self._file, arrow_csv.WriteOptions(include_header=header))
+                self._file.flush()
+                self.rows += table.num_rows
+                self._finished_bytes = self._file.tell()
+            else:
+                if self._parquet is None:
+                    self._parquet = parquet.ParquetWriter(self._file, table.schema)
+                self._parquet.write_table(table)
+                self.rows += table.num_rows
+        except OSError as error:
+            raise InputError(f"cannot write {self.path}: {error.strerror or error}") from None
+        except (pa.ArrowInvalid, pa.ArrowNotImplementedError, pa.ArrowTypeError) as error:
+            raise InputError(f"cannot write {self.path}: {str(error).splitlines()[0]}") from None
+
+    def _close(self):
+        if self._parquet is not None:
+            self._parquet.close()
+            self._parquet = None
+        if not self._file.closed:
+            self._file.flush()
+            os.fsync(self._file.fileno())
+            self._file.close()
+
+    def finish(self):
+        """Close the file and give it its name, replacing any earlier file there.
+
+        Returns
+        -------
+        Path
+            ``path``.
+        """
+        try:
+            self._close()
+            os.replace(self.temporary, self.path)
+            self._settled = True
+        except OSError as error:
+            self.discard()
+            raise InputError(f"cannot write {self.path}: {error.strerror or error}") from None
+        return self.path
+
+    def keep_partial(self):
+        """After an interruption: keep the finished rows in :attr:`partial_path`, or nothing if none.
+
+        Returns
+        -------
+        tuple of (int, Path or None)
+            The rows kept, and the file that holds them.
+        """
+        if self.format == "csv":
+            # A chunk cut short, or written but not yet counted, is dropped: the file holds what `rows` says.
+            self._file.truncate(self._finished_bytes)
+            self._close()
+            kept = self.rows
+        else:
+            self._close()
+            kept = parquet.read_metadata(self.temporary).num_rows if self.temporary.stat().st_size else 0
+        self._settled = True
+        if kept == 0:
+            self.temporary.unlink(missing_ok=True)
+            return 0, None
+        os.replace(self.temporary, self.partial_path)
+        return kept, self.partial_path
+
+    def discard(self):
+        """Close and delete the temporary file."""
+        self._settled = True
+        try:
+            self._close()
+        except OSError:
+            pass  # the file is deleted anyway
+        self.temporary.unlink(missing_ok=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, error, trace):
+        if not self._settled:
+            self.discard()
