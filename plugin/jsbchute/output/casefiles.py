@@ -151,7 +151,7 @@ class CaseReader:
         self.column_names = list(self.schema.names)
 
     def _problem(self, what):
-        return InputError(f"cases file {self.path}: {what}")
+        return InputError(f"cases file {self.path} {what}")
 
     def _unreadable(self, error):
         return InputError(f"cannot read cases file {self.path}: {error.strerror or error}")
@@ -181,9 +181,10 @@ class CaseReader:
                                 "name its encoding with --encoding (for example utf-16-le)")
         return "utf8"
 
-    def _csv_options(self, column_types=None, block_size=CSV_BLOCK_BYTES, invalid_row=None):
+    def _csv_options(self, column_types=None, block_size=None, invalid_row=None):
         # One thread: pyarrow numbers the rows only when it reads serially, and the ragged rows need it.
-        read = arrow_csv.ReadOptions(use_threads=False, block_size=block_size, encoding=self.encoding)
+        read = arrow_csv.ReadOptions(use_threads=False, block_size=block_size or CSV_BLOCK_BYTES,
+                                     encoding=self.encoding)
         parse = arrow_csv.ParseOptions(newlines_in_values=True, invalid_row_handler=invalid_row or _skip)
         # Text as it is: only a blank cell is null (not "NA", "null", ... which pyarrow takes for null by default).
         convert = arrow_csv.ConvertOptions(column_types=column_types, strings_can_be_null=True, null_values=[""])
@@ -199,10 +200,10 @@ class CaseReader:
         """The header, from a first look at the file; every column is then read as text."""
         self._header_only = False
         try:
-            header = self._open_csv(block_size=1 << 20).schema.names
-        except InputError as error:
+            header = arrow_csv.open_csv(self.path, **self._csv_options(block_size=1 << 20)).schema.names
+        except (pa.ArrowInvalid, UnicodeError, OSError) as error:
             if "cannot infer number of columns" not in str(error):
-                raise
+                raise self._csv_error(error) from None
             header, self._header_only = self._header_without_line_end(), True
         return pa.schema([(name, pa.string()) for name in header])
 
@@ -230,7 +231,7 @@ class CaseReader:
                 where = message
             return self._problem(f"is not valid {encoding} text ({where}): {_ENCODING_ADVICE}")
         if "Empty CSV file" in message:
-            return self._problem("is empty: it needs a header line naming the columns")
+            return self._problem("is empty; it needs a header line naming the columns")
         return self._problem(f"cannot be read as CSV: {message}")
 
     def _open_parquet(self):
@@ -251,7 +252,9 @@ class CaseReader:
                 count += 1
                 yield chunk
         except (pa.ArrowInvalid, UnicodeError, OSError) as error:
-            raise (self._csv_error(error) if self.format == "csv" else self._problem(str(error))) from None
+            if self.format == "csv":
+                raise self._csv_error(error) from None
+            raise self._problem(f"cannot be read: {str(error).splitlines()[0]}") from None
         if count == 0:
             yield CaseChunk(self.schema.empty_table())
 
