@@ -79,10 +79,16 @@ def main():
         folder = Path(folder)
         for fmt in args.formats:
             write_cases(random_cases(1), folder / f"one{EXTENSIONS[fmt]}")
-        startup = {fmt: statistics.median(
-            run_batch(folder / f"one{EXTENSIONS[fmt]}", folder / f"one-out{EXTENSIONS[fmt]}")[0] or float("nan")
-            for _ in range(args.repeats)) for fmt in args.formats}
-        print("one-row batch (start-up): " + ", ".join(f"{fmt} {value:.3f} s" for fmt, value in startup.items()))
+        startup = {}
+        for fmt in args.formats:
+            runs = [run_batch(folder / f"one{EXTENSIONS[fmt]}", folder / f"one-out{EXTENSIONS[fmt]}")
+                    for _ in range(args.repeats)]
+            if runs[0][0] is None:
+                startup[fmt] = f"failed: {runs[0][-1]}"
+            else:
+                startup[fmt] = (f"{statistics.median(run[0] for run in runs):.3f} s wall, "
+                                f"{statistics.median(run[1] for run in runs):.3f} s CPU")
+        print("one-row batch (start-up): " + "; ".join(f"{fmt} {value}" for fmt, value in startup.items()))
         for n in args.rows:
             table = random_cases(n)
             for fmt in args.formats:

@@ -193,19 +193,19 @@ def test_keep_partial_with_nothing_written_keeps_nothing(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_chunk_cut_short_is_not_kept(tmp_path, monkeypatch):
-    """An interruption in the middle of a chunk's CSV: the partial file holds exactly the rows counted."""
+def test_a_chunk_that_failed_half_way_is_cut_off(tmp_path, monkeypatch):
+    """A write that fails in the middle of a chunk's CSV, then Ctrl-C: the partial file holds the rows counted."""
     writer = CaseWriter(tmp_path / "out.csv")
     writer.write(_table(3))
     real_write = casefiles.arrow_csv.write_csv
 
-    def write_half_then_stop(table, sink, options):
+    def write_half_then_fail(table, sink, options):
         real_write(table.slice(0, 2), sink, options)
-        raise KeyboardInterrupt
+        raise OSError(28, os.strerror(28))
 
-    monkeypatch.setattr(casefiles.arrow_csv, "write_csv", write_half_then_stop)
-    with pytest.raises(KeyboardInterrupt):
-        writer.write(_table(5))
+    writer._wait()  # the first chunk is written with the real writer
+    monkeypatch.setattr(casefiles.arrow_csv, "write_csv", write_half_then_fail)
+    writer.write(_table(5))
     rows, path = writer.keep_partial()
     assert rows == 3 and arrow_csv.read_csv(path).column("x").to_pylist() == [0, 1, 2]
 
@@ -231,7 +231,8 @@ def test_a_full_disk_is_one_line_and_leaves_nothing(tmp_path, monkeypatch):
     monkeypatch.setattr(casefiles.arrow_csv, "write_csv", no_space)
     with pytest.raises(InputError, match="cannot write .*out.csv: No space left on device"), \
             CaseWriter(tmp_path / "out.csv") as writer:
-        writer.write(_table(3))
+        writer.write(_table(3))  # written in the background: its error comes with the next call
+        writer.finish()
     assert list(tmp_path.iterdir()) == []
 
 

@@ -141,19 +141,25 @@ def _floats(column, name):
     if pa.types.is_null(kind):
         return np.full(len(column), np.nan), np.ones(len(column), bool), reasons
     if pa.types.is_string(kind) or pa.types.is_large_string(kind) or pa.types.is_string_view(kind):
-        text = pc.utf8_trim_whitespace(column)
-        text = pc.if_else(pc.equal(pc.utf8_length(text), 0), pa.scalar(None, text.type), text)
-        missing = text.is_null().to_numpy(zero_copy_only=False)
+        text = column
         try:
-            values = pc.cast(text, pa.float64()).to_numpy(zero_copy_only=False)
-        except pa.ArrowInvalid:  # a cell that is not a number: Python's reading of each cell, as the CSV module's
-            values = np.full(len(text), np.nan)
-            for row, cell in enumerate(text.to_pylist()):
-                if cell is not None:
-                    try:
-                        values[row] = float(cell)
-                    except ValueError:
-                        reasons[row] = f"{name} = {cell!r} is not a number"
+            values = pc.cast(text, pa.float64())  # the common case: numbers only, blank cells already null
+        except pa.ArrowInvalid:  # spaces around numbers, blank text or a cell that is not a number
+            text = pc.utf8_trim_whitespace(column)
+            text = pc.if_else(pc.equal(pc.utf8_length(text), 0), pa.scalar(None, text.type), text)
+            try:
+                values = pc.cast(text, pa.float64())
+            except pa.ArrowInvalid:  # a cell that is not a number: Python's reading of each cell
+                values = np.full(len(text), np.nan)
+                for row, cell in enumerate(text.to_pylist()):
+                    if cell is not None:
+                        try:
+                            values[row] = float(cell)
+                        except ValueError:
+                            reasons[row] = f"{name} = {cell!r} is not a number"
+        missing = text.is_null().to_numpy(zero_copy_only=False)
+        if isinstance(values, pa.Array):
+            values = values.to_numpy(zero_copy_only=False)
         odd = ~missing & ~np.isfinite(values)
         for row in np.flatnonzero(odd):
             reasons.setdefault(int(row), f"{name} = {text[row].as_py()!r} is not a finite number")

@@ -23,13 +23,13 @@ import codecs
 import os
 import re
 import tempfile
+from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
 import pyarrow.csv as arrow_csv
-from pyarrow import parquet
 
 from ..errors import InputError
 
@@ -235,6 +235,7 @@ class CaseReader:
         return self._problem(f"cannot be read as CSV: {message}")
 
     def _open_parquet(self):
+        parquet = _parquet()
         try:
             return parquet.ParquetFile(self.path)
         except OSError as error:
@@ -288,6 +289,13 @@ class CaseReader:
             yield chunk
         if placed < len(ragged):
             yield _with_ragged_rows(self.schema.empty_table(), ragged[placed:], position)
+
+
+def _parquet():
+    """pyarrow.parquet, imported for Parquet files only (it brings pyarrow.fs: tens of ms of start-up)."""
+    from pyarrow import parquet
+
+    return parquet
 
 
 def _skip(row):
@@ -347,7 +355,10 @@ class CaseWriter:
 
     The temporary file is hidden (``.NAME.XXXX.tmp``), so that a run killed
     outright never leaves a file that passes for finished results; an
-    existing ``path`` is replaced only by :meth:`finish`. Use it as a context
+    existing ``path`` is replaced only by :meth:`finish`. Each chunk is
+    written by a thread of its own while the caller prepares the next one
+    (pyarrow writes without holding the GIL); at most one chunk is in flight,
+    and an error in writing it is raised by the next call. Use it as a context
     manager: leaving it before :meth:`finish` or :meth:`keep_partial` (by an
     exception) deletes the temporary file.
 
@@ -361,7 +372,7 @@ class CaseWriter:
     Attributes
     ----------
     rows : int
-        The rows written so far.
+        The rows written so far (those of the chunk in flight not yet).
     """
 
     def __init__(self, path, source=None):
@@ -373,11 +384,14 @@ class CaseWriter:
             raise InputError(f"output {self.path} is the cases file itself; give another name")
         try:
             handle, name = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
+            os.close(handle)
+            self._sink = pa.OSFile(name, "wb")
         except OSError as error:
             raise InputError(f"cannot write {self.path}: {error.strerror}") from None
         self.temporary = Path(name)
-        self._file = os.fdopen(handle, "wb")
         self._parquet = None
+        self._thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="jsbchute-writer")
+        self._in_flight = None  # the Future of the chunk being written
         self._finished_bytes = 0  # the CSV's length after the last chunk counted in rows
         self._settled = False  # finished, kept or discarded
         self.rows = 0
@@ -388,7 +402,7 @@ class CaseWriter:
         return self.path.with_name(f"{self.path.stem}.partial{self.path.suffix}")
 
     def write(self, table):
-        """Append the rows of ``table`` (the same columns at every call).
+        """Append the rows of ``table`` (the same columns at every call), in the background.
 
         Parameters
         ----------
@@ -398,68 +412,102 @@ class CaseWriter:
         Raises
         ------
         InputError
-            If the file cannot be written (a full disk) or a column has no CSV form.
+            If the previous chunk could not be written (a full disk) or a
+            column has no CSV form.
         """
+        self._wait()
+        self._in_flight = self._thread.submit(self._write_now, table)
+
+    def _wait(self):
+        """Wait for the chunk in flight; raise its error."""
+        if self._in_flight is not None:
+            self._in_flight.result()
+            self._in_flight = None
+
+    def _write_now(self, table):
         try:
             if self.format == "csv":
                 header = self._finished_bytes == 0
-                arrow_csv.write_csv(table, self._file, arrow_csv.WriteOptions(include_header=header))
-                self._file.flush()
-                self.rows += table.num_rows
-                self._finished_bytes = self._file.tell()
+                arrow_csv.write_csv(table, self._sink, arrow_csv.WriteOptions(include_header=header))
+                self._sink.flush()
+                self._finished_bytes = self._sink.tell()
             else:
                 if self._parquet is None:
-                    self._parquet = parquet.ParquetWriter(self._file, table.schema)
+                    # Dictionary pages for the status only, the one column of few values: the floats' cost time.
+                    self._parquet = _parquet().ParquetWriter(self._sink, table.schema, use_dictionary=["status"])
                 self._parquet.write_table(table)
-                self.rows += table.num_rows
+            self.rows += table.num_rows
         except OSError as error:
             raise InputError(f"cannot write {self.path}: {error.strerror or error}") from None
         except (pa.ArrowInvalid, pa.ArrowNotImplementedError, pa.ArrowTypeError) as error:
             raise InputError(f"cannot write {self.path}: {str(error).splitlines()[0]}") from None
 
     def _close(self):
+        """Close the file, once the chunk in flight is written (or failed)."""
+        if self._in_flight is not None:
+            wait([self._in_flight])
+        self._thread.shutdown()
         if self._parquet is not None:
             self._parquet.close()
             self._parquet = None
-        if not self._file.closed:
-            self._file.flush()
-            os.fsync(self._file.fileno())
-            self._file.close()
+        if not self._sink.closed:
+            self._sink.close()
 
     def finish(self):
-        """Close the file and give it its name, replacing any earlier file there.
+        """Write the chunk in flight, close the file, and give it its name, replacing any earlier file.
 
         Returns
         -------
         Path
             ``path``.
+
+        Raises
+        ------
+        InputError
+            If the last chunk or the file's end could not be written.
         """
         try:
+            self._wait()
             self._close()
+            descriptor = os.open(self.temporary, os.O_RDONLY)
+            try:
+                os.fsync(descriptor)  # on the disk before it takes the name
+            finally:
+                os.close(descriptor)
             os.replace(self.temporary, self.path)
             self._settled = True
         except OSError as error:
             self.discard()
             raise InputError(f"cannot write {self.path}: {error.strerror or error}") from None
+        except InputError:
+            self.discard()
+            raise
         return self.path
 
     def keep_partial(self):
         """After an interruption: keep the finished rows in :attr:`partial_path`, or nothing if none.
+
+        The chunk in flight is written first; one that failed half-way is cut
+        off, so that the file holds exactly the rows counted.
 
         Returns
         -------
         tuple of (int, Path or None)
             The rows kept, and the file that holds them.
         """
-        if self.format == "csv":
-            # A chunk cut short, or written but not yet counted, is dropped: the file holds what `rows` says.
-            self._file.truncate(self._finished_bytes)
-            self._close()
-            kept = self.rows
-        else:
-            self._close()
-            kept = parquet.read_metadata(self.temporary).num_rows if self.temporary.stat().st_size else 0
         self._settled = True
+        try:
+            self._close()
+        except (OSError, pa.ArrowException):
+            pass  # a Parquet file whose end could not be written is read below as holding nothing
+        kept = self.rows
+        if self.format == "csv":
+            os.truncate(self.temporary, self._finished_bytes)
+        elif kept:
+            try:
+                kept = _parquet().read_metadata(self.temporary).num_rows
+            except (OSError, pa.ArrowException):
+                kept = 0
         if kept == 0:
             self.temporary.unlink(missing_ok=True)
             return 0, None
@@ -471,7 +519,7 @@ class CaseWriter:
         self._settled = True
         try:
             self._close()
-        except OSError:
+        except (OSError, pa.ArrowException):
             pass  # the file is deleted anyway
         self.temporary.unlink(missing_ok=True)
 
