@@ -245,10 +245,13 @@ def test_api_data_frame_in_data_frame_out():
         solve_cases(pd.concat([frame, frame[["cd"]]], axis=1))
 
 
-def test_api_solves_big_tables_in_chunks(monkeypatch):
-    monkeypatch.setattr(batch, "CHUNK_ROWS", 2)
-    solved = solve_cases(_cases_table(5))
-    assert solved.num_rows == 5 and solved.column("status").to_pylist() == ["ok"] * 5
+def test_chunks_and_solver_pieces_give_the_same_rows(monkeypatch):
+    cases = _cases_table(9).set_column(1, "weight_lb", pa.array([200.0, -1, 300, None, 400, 500, -2, 600, 700]))
+    whole = solve_cases(cases)
+    monkeypatch.setattr(batch, "CHUNK_ROWS", 4)
+    monkeypatch.setattr(batch, "SOLVE_ROWS", 2)  # pieces of the good rows, which are not contiguous
+    assert solve_cases(cases).equals(whole)
+    assert whole.column("status").to_pylist().count("ok") == 6
 
 
 def test_pandas_and_the_heavy_packages_stay_out_of_a_batch(tmp_path):

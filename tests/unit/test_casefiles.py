@@ -123,6 +123,8 @@ def test_a_binary_file_named_csv_is_recognised(tmp_path, first_bytes, message):
 
 
 def test_unreadable_and_non_parquet_files(tmp_path):
+    with pytest.raises(InputError, match="is a folder; give a file ending in .csv, .parquet, .pq"):
+        CaseReader(tmp_path)
     with pytest.raises(InputError, match="cannot read cases file .*none.csv: No such file"):
         CaseReader(tmp_path / "none.csv")
     fake = tmp_path / "fake.parquet"
@@ -219,7 +221,7 @@ def test_writer_refuses_a_folder_the_cases_file_itself_and_a_missing_folder(tmp_
     cases.write_text("x\n1\n")
     with pytest.raises(InputError, match="is the cases file itself"):
         CaseWriter(cases, source=tmp_path / "." / "cases.csv")
-    with pytest.raises(InputError, match="cannot write .*no-such-folder.*No such file or directory"):
+    with pytest.raises(InputError, match="cannot write .*out.csv: the folder .*no-such-folder does not exist"):
         CaseWriter(tmp_path / "no-such-folder" / "out.csv")
     assert cases.read_text() == "x\n1\n"
 

@@ -54,8 +54,11 @@ LIMITS = {
     "line_length_ft": LINE_LENGTH_LIMIT,
     "sigma": SIGMA_LIMIT,
 }
-#: Rows solved at a time: the solver's arrays of a chunk stay within a few tens of MB.
+#: Rows of an in-memory table handled at a time (the file reader's chunks are about as long).
 CHUNK_ROWS = 65_536
+#: Rows given to the solver at once: its arrays stay within about 100 MB with the numerical solver
+#: (about 26 kB per case; the closed solver's are about 150 bytes), and the closed solver is as fast.
+SOLVE_ROWS = 4096
 OK = "ok"
 NOT_FILLED = "does not fill: eqn 12 has no root (the load slows before the canopy fills)"
 
@@ -222,21 +225,16 @@ def solve_table(table, solver="closed", row_reasons=None):
         spoiled |= bad
     solved, results = ~spoiled, {name: np.full(n, np.nan) for name in RESULT_COLUMNS[:-1]}
     filled = np.zeros(n, bool)
-    if solved.any():
-        pick = {name: values[solved] for name, values in columns.items()}
-        sigma = np.where(sigma_given[solved], pick["sigma"],
-                         density_ratio(np.where(sigma_given[solved], 0.0, pick["altitude_ft"])))
-        canopy = Canopy(pick["diameter_ft"], pick["cd"], pick["max_diameter_ratio"],
-                        np.where(line_given[solved], pick["line_length_ft"], pick["diameter_ft"]))
-        with np.errstate(all="ignore"):  # a case that does not fill gives NaN here, and gets its status
-            solution = solve_opening(pick["weight_lb"], pick["velocity_fps"], canopy, pick["porosity"],
-                                     sigma=sigma, solver=solver)
+    rows = np.flatnonzero(solved)
+    for start in range(0, len(rows), SOLVE_ROWS):
+        piece = rows[start:start + SOLVE_ROWS]
+        solution = _solve_rows(piece, columns, sigma_given, line_given, solver)
         finite = solution.fills.copy()
         for name, values in results.items():
-            values[solved] = getattr(solution, name)
-            finite &= np.isfinite(values[solved])
-        filled[solved] = finite
-        for row in np.flatnonzero(solved)[solution.fills & ~finite]:
+            values[piece] = getattr(solution, name)
+            finite &= np.isfinite(values[piece])
+        filled[piece] = finite
+        for row in piece[solution.fills & ~finite]:
             reasons[int(row)] = "not solved: a result is not finite at these inputs"
     messages = [OK, NOT_FILLED] + [reasons[row] for row in sorted(reasons)]
     codes = np.where(filled, 0, 1).astype(np.int32)
@@ -244,6 +242,18 @@ def solve_table(table, solver="closed", row_reasons=None):
     arrays = [pa.array(results[name], mask=~filled) for name in RESULT_COLUMNS[:-1]]
     arrays.append(pa.array(messages, pa.string()).take(pa.array(codes)))
     return pa.table(arrays, names=list(RESULT_COLUMNS))
+
+
+def _solve_rows(rows, columns, sigma_given, line_given, solver):
+    """:func:`~jsbchute.opening.solve_opening` for the given rows of the case columns."""
+    pick = {name: values[rows] for name, values in columns.items()}
+    sigma_given, line_given = sigma_given[rows], line_given[rows]
+    sigma = np.where(sigma_given, pick["sigma"], density_ratio(np.where(sigma_given, 0.0, pick["altitude_ft"])))
+    canopy = Canopy(pick["diameter_ft"], pick["cd"], pick["max_diameter_ratio"],
+                    np.where(line_given, pick["line_length_ft"], pick["diameter_ft"]))
+    with np.errstate(all="ignore"):  # a case that does not fill gives NaN here, and gets its status
+        return solve_opening(pick["weight_lb"], pick["velocity_fps"], canopy, pick["porosity"], sigma=sigma,
+                             solver=solver)
 
 
 def _is_data_frame(cases):

@@ -139,6 +139,8 @@ class CaseReader:
 
     def __init__(self, path, encoding=None):
         self.path = Path(path)
+        if self.path.is_dir():
+            raise self._problem(f"is a folder; give a file ending in {', '.join(FORMATS)}")
         self.format = file_format(path, "cases file")
         if encoding is not None and self.format != "csv":
             raise InputError(f"--encoding applies to CSV files only; {self.path} is {self.format}")
@@ -382,6 +384,8 @@ class CaseWriter:
             raise InputError(f"output {self.path} is a folder; give a file name ending in {', '.join(FORMATS)}")
         if source is not None and self.path.exists() and os.path.samefile(self.path, source):
             raise InputError(f"output {self.path} is the cases file itself; give another name")
+        if not self.path.parent.is_dir():
+            raise InputError(f"cannot write {self.path}: the folder {self.path.parent} does not exist")
         try:
             handle, name = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
             os.close(handle)
