@@ -137,8 +137,7 @@ def _run_batch(args):
     try:
         total, ok = commands.opening_batch(args.cases, args.output, args.solver, args.encoding)
     except KeyboardInterrupt as stop:
-        print(f"jsbchute opening: {stop or 'interrupted before any row was solved; nothing was written'}",
-              file=sys.stderr)
+        print(f"jsbchute opening: {stop or 'interrupted; nothing was written'}", file=sys.stderr)
         return 130
     finally:
         if in_main_thread:

@@ -140,13 +140,15 @@ def opening_batch(cases_path, output_path, solver="closed", encoding=None):
                 writer.write(append_results(chunk.table, results))
                 total += results.num_rows
                 solved += solved_rows(results)
+            writer.finish()
         except KeyboardInterrupt:
             rows, path = writer.keep_partial()
+            if path == writer.path:  # stopped as the output took its name: it is whole
+                raise BatchInterrupted(f"interrupted at the end: all {rows} rows are in {path}", rows, path) from None
             kept = f"the first {rows} rows of {cases_path} are solved in {path}" if path else "no row was solved"
             output = (f"{output_path} is from an earlier run, left as it was" if Path(output_path).exists()
                       else f"{output_path} was not written")
             raise BatchInterrupted(f"interrupted: {kept}; {output}", rows, path) from None
-        writer.finish()
     return total, solved
 
 

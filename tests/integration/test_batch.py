@@ -329,6 +329,20 @@ def test_ctrl_c_before_any_row_is_solved_keeps_nothing_and_leaves_an_earlier_out
     assert [p.name for p in tmp_path.iterdir()] == ["results.csv"] and earlier.read_text() == "an earlier run\n"
 
 
+def test_ctrl_c_as_the_output_takes_its_name_says_it_is_whole(tmp_path, monkeypatch, capsys):
+    real_finish = casefiles.CaseWriter.finish
+
+    def finish_then_stop(writer):
+        real_finish(writer)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(casefiles.CaseWriter, "finish", finish_then_stop)
+    output = tmp_path / "results.csv"
+    status, _, err = run(["opening", "--cases", str(CASES / "crlf.csv"), "--output", str(output)], capsys)
+    assert status == 130 and err == f"jsbchute opening: interrupted at the end: all 3 rows are in {output}\n"
+    assert len(read_rows(output)) == 3 and [p.name for p in tmp_path.iterdir()] == ["results.csv"]
+
+
 def test_opening_batch_from_python_raises_batch_interrupted(tmp_path, monkeypatch):
     def stop(*args):
         raise KeyboardInterrupt

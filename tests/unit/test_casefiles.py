@@ -189,6 +189,13 @@ def test_keep_partial_keeps_the_finished_chunks_under_a_name_that_says_so(tmp_pa
     assert read.num_rows == 7 and not (tmp_path / name).exists() and _leftovers(tmp_path) == []
 
 
+def test_keep_partial_after_the_file_took_its_name_says_so(tmp_path):
+    writer = CaseWriter(tmp_path / "out.csv")
+    writer.write(_table(3))
+    writer.finish()
+    assert writer.keep_partial() == (3, tmp_path / "out.csv"), "an interruption just after finish() loses nothing"
+
+
 def test_keep_partial_with_nothing_written_keeps_nothing(tmp_path):
     with CaseWriter(tmp_path / "out.parquet") as writer:
         assert writer.keep_partial() == (0, None)

@@ -201,16 +201,22 @@ class CaseReader:
     def _csv_schema(self):
         """The header, from a first look at the file; every column is then read as text."""
         self._header_only = False
-        try:
-            header = arrow_csv.open_csv(self.path, **self._csv_options(block_size=1 << 20)).schema.names
-        except (pa.ArrowInvalid, UnicodeError, OSError) as error:
-            if "cannot infer number of columns" not in str(error):
-                raise self._csv_error(error) from None
+        # The first 64 KiB hold the header but for thousands of columns: more only if they don't.
+        for block_size in (1 << 16, 1 << 20, CSV_BLOCK_BYTES):
+            try:
+                header = arrow_csv.open_csv(self.path, **self._csv_options(block_size=block_size)).schema.names
+                break
+            except (pa.ArrowInvalid, UnicodeError, OSError) as error:
+                if "cannot infer number of columns" not in str(error):
+                    raise self._csv_error(error) from None
+        else:
             header, self._header_only = self._header_without_line_end(), True
         return pa.schema([(name, pa.string()) for name in header])
 
     def _header_without_line_end(self):
         """The header of a file that is only a header with no line end (pyarrow's reader refuses it)."""
+        if self.path.stat().st_size > CSV_BLOCK_BYTES:
+            raise self._problem(f"has no line end in its first {CSV_BLOCK_BYTES >> 20} MiB: it is no CSV file")
         try:
             text = self.path.read_bytes().decode("utf-8-sig" if self.encoding == "utf8" else self.encoding)
             return arrow_csv.read_csv(pa.py_buffer((text + "\n").encode())).schema.names
@@ -398,6 +404,7 @@ class CaseWriter:
         self._in_flight = None  # the Future of the chunk being written
         self._finished_bytes = 0  # the CSV's length after the last chunk counted in rows
         self._settled = False  # finished, kept or discarded
+        self._naming = False  # finish() is giving the file its name
         self.rows = 0
 
     @property
@@ -478,8 +485,8 @@ class CaseWriter:
                 os.fsync(descriptor)  # on the disk before it takes the name
             finally:
                 os.close(descriptor)
+            self._settled = self._naming = True  # so that an interruption from here on finds where the rows are
             os.replace(self.temporary, self.path)
-            self._settled = True
         except OSError as error:
             self.discard()
             raise InputError(f"cannot write {self.path}: {error.strerror or error}") from None
@@ -497,8 +504,11 @@ class CaseWriter:
         Returns
         -------
         tuple of (int, Path or None)
-            The rows kept, and the file that holds them.
+            The rows kept, and the file that holds them: :attr:`path` itself
+            if :meth:`finish` had given it its name.
         """
+        if self._naming and not self.temporary.exists():  # finish() gave the file its name
+            return self.rows, self.path
         self._settled = True
         try:
             self._close()
