@@ -5,7 +5,6 @@ on one line of stderr with exit status 2.
 """
 
 import argparse
-import importlib.abc
 import json
 import signal
 import sys
@@ -97,33 +96,6 @@ def _raise_keyboard_interrupt(signal_number, frame):
     raise KeyboardInterrupt
 
 
-class _NoPandas(importlib.abc.MetaPathFinder):
-    """An import finder for which pandas is not installed."""
-
-    def find_spec(self, name, path, target=None):
-        if name == "pandas":
-            raise ModuleNotFoundError("pandas is not used by the batch", name=name)
-
-
-def _spare_pandas_import():
-    """Have pyarrow take pandas for absent, unless already imported: a batch from files uses none.
-
-    pyarrow looks for pandas once per process, at its first conversion of a
-    Python value, and imports it if installed (half a second, longer than
-    solving 100,000 cases); pyarrow still imports it when asked for pandas.
-    """
-    if "pandas" in sys.modules:
-        return
-    import pyarrow
-
-    finder = _NoPandas()
-    sys.meta_path.insert(0, finder)
-    try:
-        pyarrow.scalar(0)
-    finally:
-        sys.meta_path.remove(finder)
-
-
 def _run_batch(args):
     """--cases FILE --output FILE; a SIGTERM stops it as Ctrl-C does, keeping the rows solved."""
     if not args.output:
@@ -131,9 +103,11 @@ def _run_batch(args):
     given = [flag for flag, name in _SINGLE_OPENING_OPTIONS.items() if getattr(args, name) not in (None, False)]
     if given:
         raise InputError(f"{', '.join(given)} cannot be given with --cases: a batch takes every input from its file")
+    from .output.casefiles import spare_pandas_import  # pyarrow for the batch only
+
+    spare_pandas_import()  # this process hands pyarrow no pandas objects
     in_main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _raise_keyboard_interrupt) if in_main_thread else None
-    _spare_pandas_import()
     try:
         total, ok = commands.opening_batch(args.cases, args.output, args.solver, args.encoding)
     except KeyboardInterrupt as stop:

@@ -1,6 +1,8 @@
 """output.casefiles: cases files read as spreadsheets write them, and results written whole or not at all."""
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pyarrow as pa
@@ -248,3 +250,12 @@ def test_a_full_disk_is_one_line_and_leaves_nothing(tmp_path, monkeypatch):
 def test_batch_interrupted_is_a_keyboard_interrupt_with_what_was_kept():
     stop = BatchInterrupted("interrupted: ...", 10, Path("a.partial.csv"))
     assert isinstance(stop, KeyboardInterrupt) and (stop.rows, stop.path) == (10, Path("a.partial.csv"))
+
+
+def test_spare_pandas_import_keeps_pyarrow_from_importing_pandas():
+    pytest.importorskip("pandas")
+    script = ("import sys; from jsbchute.output.casefiles import spare_pandas_import; spare_pandas_import(); "
+              "import numpy, pyarrow; pyarrow.array(numpy.arange(3.0)).to_numpy(zero_copy_only=False); "
+              "print('pandas' in sys.modules); print(type(pyarrow.table({'a': [1]}).to_pandas()).__name__)")
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
+    assert result.stdout.split() == ["False", "DataFrame"], "pandas comes only when asked for"

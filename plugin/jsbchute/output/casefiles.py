@@ -20,8 +20,10 @@ reason (:attr:`CaseChunk.row_reasons`), in its place among the others.
 """
 
 import codecs
+import importlib.abc
 import os
 import re
+import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor, wait
 from dataclasses import dataclass
@@ -297,6 +299,33 @@ class CaseReader:
             yield chunk
         if placed < len(ragged):
             yield _with_ragged_rows(self.schema.empty_table(), ragged[placed:], position)
+
+
+class _NoPandas(importlib.abc.MetaPathFinder):
+    """An import finder for which pandas is not installed."""
+
+    def find_spec(self, name, path, target=None):
+        if name == "pandas":
+            raise ModuleNotFoundError("pandas is not used here", name=name)
+
+
+def spare_pandas_import():
+    """Have pyarrow take pandas for absent (unless already imported), for a process that hands it none.
+
+    pyarrow looks for pandas once per process, at its first conversion of a
+    Python value, and imports it if installed: half a second, longer than a
+    batch of 100,000 cases takes. After this call it does not look again; it
+    still imports pandas when asked for pandas objects (``to_pandas``). For
+    the command line, not for a library caller who may pass pandas objects.
+    """
+    if "pandas" in sys.modules:
+        return
+    finder = _NoPandas()
+    sys.meta_path.insert(0, finder)
+    try:
+        pa.scalar(0)
+    finally:
+        sys.meta_path.remove(finder)
 
 
 def _parquet():
