@@ -38,11 +38,13 @@ from ..errors import InputError
 #: The file formats by extension.
 FORMATS = {".csv": "csv", ".parquet": "parquet", ".pq": "parquet"}
 
-#: Bytes of CSV parsed per chunk: about 60,000 rows of a cases file of plain numbers.
-CSV_BLOCK_BYTES = 8 << 20
+#: Bytes of CSV parsed per chunk: about 12,000 rows of a cases file of plain numbers. Small chunks
+#: keep the memory low and let the writer's thread work while the next chunk is solved; the
+#: per-chunk overhead is then still negligible (measured with benchmarks/bench_batch.py).
+CSV_BLOCK_BYTES = 1 << 20
 
 #: Rows per chunk read from a Parquet file.
-PARQUET_CHUNK_ROWS = 65_536
+PARQUET_CHUNK_ROWS = 16_384
 
 #: How much of a CSV file is looked at to recognise its encoding or a file that is no CSV [bytes].
 SNIFF_BYTES = 4096
@@ -203,8 +205,8 @@ class CaseReader:
     def _csv_schema(self):
         """The header, from a first look at the file; every column is then read as text."""
         self._header_only = False
-        # The first 64 KiB hold the header but for thousands of columns: more only if they don't.
-        for block_size in (1 << 16, 1 << 20, CSV_BLOCK_BYTES):
+        # The first 64 KiB hold the header but for thousands of columns: a chunk's length only if they don't.
+        for block_size in (1 << 16, CSV_BLOCK_BYTES):
             try:
                 header = arrow_csv.open_csv(self.path, **self._csv_options(block_size=block_size)).schema.names
                 break
