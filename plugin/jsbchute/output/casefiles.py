@@ -121,8 +121,9 @@ class CaseReader:
     Opening it reads the header (and, for a CSV, recognises the encoding), so
     that :attr:`column_names` can be checked before any row is read;
     iterating gives :class:`CaseChunk` objects, at least one (empty for a file
-    with a header and no rows). Errors are :class:`InputError` of one line,
-    also those found in a later chunk (such as a byte that is not UTF-8).
+    with a header and no rows), the next one read by a thread while the
+    caller works on the last. Errors are :class:`InputError` of one line, also
+    those found in a later chunk (such as a byte that is not UTF-8).
 
     Parameters
     ----------
@@ -258,6 +259,15 @@ class CaseReader:
             raise self._problem(f"is not a Parquet file, or is damaged: {error}") from None
 
     def __iter__(self):
+        """The chunks; each next one is read by a thread of its own while the caller works on this one."""
+        chunks = self._chunks()
+        with ThreadPoolExecutor(max_workers=1, thread_name_prefix="jsbchute-reader") as thread:
+            ahead = thread.submit(next, chunks, None)
+            while (chunk := ahead.result()) is not None:
+                ahead = thread.submit(next, chunks, None)
+                yield chunk
+
+    def _chunks(self):
         chunks = self._csv_chunks() if self.format == "csv" else self._parquet_chunks()
         count = 0
         try:
