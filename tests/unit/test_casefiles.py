@@ -169,6 +169,9 @@ def test_writer_shows_the_file_only_when_finished(tmp_path, name):
         writer.write(_table(2))
         writer.finish()
     assert _leftovers(tmp_path) == []
+    reference = tmp_path / "reference"
+    reference.touch()
+    assert path.stat().st_mode == reference.stat().st_mode, "the mode of any new file, not mkstemp's 0600"
     read = pq.read_table(path) if name.endswith("parquet") else arrow_csv.read_csv(path)
     assert read.num_rows == 5
 

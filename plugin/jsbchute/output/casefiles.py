@@ -340,6 +340,13 @@ def spare_pandas_import():
         sys.meta_path.remove(finder)
 
 
+def _umask():
+    """The process's umask (read by setting it, then setting it back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def _parquet():
     """pyarrow.parquet, imported for Parquet files only (it brings pyarrow.fs: tens of ms of start-up)."""
     from pyarrow import parquet
@@ -435,6 +442,7 @@ class CaseWriter:
             raise InputError(f"cannot write {self.path}: the folder {self.path.parent} does not exist")
         try:
             handle, name = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
+            os.chmod(handle, 0o666 & ~_umask())  # a file's usual mode, not mkstemp's private one
             os.close(handle)
             self._sink = pa.OSFile(name, "wb")
         except OSError as error:
