@@ -1,8 +1,8 @@
 """jsbchute: parachute opening dynamics (Heinrich 1972) for JSBSim trajectories.
 
 The public names are imported when first used (PEP 562), so that ``import
-jsbchute`` and a command that needs only part of the package, such as the
-opening batch, do not load JSBSim and the rest.
+jsbchute``, and code that uses only part of the package (such as
+``jsbchute.opening.batch``), does not load JSBSim and the rest.
 """
 
 import importlib
