@@ -14,25 +14,11 @@ Examples
 (0.732, 3198)
 """
 
-import csv
 from pathlib import Path
 
-from .coupling.drop import Drop
-from .coupling.scripts import jsbsim_root, list_models
 from .errors import DropError, InputError
-from .mission.carp import find_carp
-from .mission.dispersion import MIN_IMPACTS, ellipse_outlines, impact_arrays, outline_positions
-from .mission.montecarlo import (
-    check_run_inputs,
-    finished_samples,
-    folder_lock,
-    output_folder,
-    run_montecarlo,
-)
-from .mission.scenario import Scenario, load_scenario
-from .opening import solve_opening
+from .opening import get_model, solve_opening
 from .opening.baselines import RAMP_TIME_LIMIT
-from .opening.batch import RESULT_COLUMNS, check_columns, solve_cases
 from .output.kml import write_kml
 from .output.plots import (
     plot_altitude_study,
@@ -100,36 +86,62 @@ def opening(weight_lb, velocity_fps, diameter_ft, porosity, *, altitude_ft=None,
     return opening_record(solution, inputs)
 
 
-def opening_batch(cases_path, output_path, solver="closed"):
-    """``jsbchute opening --cases``: solve a CSV of cases, each bad row with its reason.
+def opening_batch(cases_path, output_path, solver="closed", encoding=None):
+    """``jsbchute opening --cases``: solve a file of cases chunk by chunk, each bad row with its reason.
 
     Parameters
     ----------
     cases_path : str or Path
-        The cases (see :mod:`jsbchute.opening.batch` for the columns).
+        The cases, CSV (``.csv``) or Parquet (``.parquet``, ``.pq``); the
+        columns are :mod:`jsbchute.opening.batch`'s.
     output_path : str or Path
-        The CSV written: the inputs and the results.
+        The file written, CSV or Parquet by its extension: the cases' columns
+        as read, then the results. It is written beside itself under a
+        temporary name and appears only when every row is solved.
     solver : {"closed", "numerical"}
         The opening model.
+    encoding : str, optional
+        The CSV's encoding (see :class:`~jsbchute.output.casefiles.CaseReader`).
 
     Returns
     -------
     tuple of int
         The rows, and the rows solved.
+
+    Raises
+    ------
+    InputError
+        For a file that cannot be read or written, or columns that are refused.
+    jsbchute.output.casefiles.BatchInterrupted
+        On Ctrl-C (a KeyboardInterrupt): the rows solved so far are kept in
+        ``NAME.partial.EXT`` beside the output (its message says how many and
+        where), or nothing is kept if none was.
     """
-    try:
-        with open(cases_path, newline="") as handle:
-            reader = csv.DictReader(handle)
-            records = list(reader)
-            fieldnames = list(reader.fieldnames or [])
-    except OSError as error:
-        raise InputError(f"cannot read cases file {cases_path}: {error.strerror}") from None
-    check_columns(fieldnames)
-    results = solve_cases(records, solver)
-    with RowWriter(output_path, fieldnames + list(RESULT_COLUMNS)) as writer:
-        for record, result in zip(records, results):
-            writer.write({**record, **result})
-    return len(results), sum(result["status"] == "ok" for result in results)
+    # Here, not at the top: pyarrow is imported by the batch only, not by every command.
+    from .opening.batch import append_results, check_columns, solve_table, solved_rows
+    from .output.casefiles import BatchInterrupted, CaseReader, CaseWriter
+
+    get_model(solver)
+    reader = CaseReader(cases_path, encoding)
+    check_columns(reader.column_names, f"cases file {cases_path}")
+    total = solved = 0
+    with CaseWriter(output_path, source=cases_path) as writer:
+        try:
+            for chunk in reader:
+                results = solve_table(chunk.table, solver, chunk.row_reasons)
+                writer.write(append_results(chunk.table, results))
+                total += results.num_rows
+                solved += solved_rows(results)
+            writer.finish()
+        except KeyboardInterrupt:
+            rows, path = writer.keep_partial()
+            if path == writer.path:  # stopped as the output took its name: it is whole
+                raise BatchInterrupted(f"interrupted at the end: all {rows} rows are in {path}", rows, path) from None
+            kept = f"the first {rows} rows of {cases_path} are solved in {path}" if path else "no row was solved"
+            output = (f"{output_path} is from an earlier run, left as it was" if Path(output_path).exists()
+                      else f"{output_path} was not written")
+            raise BatchInterrupted(f"interrupted: {kept}; {output}", rows, path) from None
+    return total, solved
 
 
 def tables(solver="closed"):
@@ -187,6 +199,9 @@ def drop(script, output, solver="closed", plot=True, root=None):
         If the drop cannot be set up or does not reach snatch; what was simulated
         is written all the same, and ``error.paths`` says where.
     """
+    # JSBSim and the mission layer load only for the commands that fly drops (the batch starts fast).
+    from .coupling.drop import Drop
+
     return _fly(Drop(script, solver=solver, root=root), Path(output), plot)
 
 
@@ -225,6 +240,9 @@ def drop_model(model, altitude_ft, velocity_fps, output, heading_deg=0.0, deploy
     DropError
         As :func:`drop`.
     """
+    from .coupling.drop import Drop
+    from .coupling.scripts import jsbsim_root, list_models
+
     known = list_models()
     if model not in known:
         raise InputError(f"model {model!r} does not exist under {jsbsim_root() / 'aircraft'}; "
@@ -386,6 +404,9 @@ def compare(output, ramp_time_s=1.0):
 
 
 def _scenario(scenario):
+    """The checked :class:`~jsbchute.mission.scenario.Scenario` of ``scenario`` (one, or its TOML file)."""
+    from .mission.scenario import Scenario, load_scenario
+
     return scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
 
 
@@ -403,6 +424,8 @@ def carp(scenario):
         :func:`~jsbchute.mission.carp.find_carp`'s: ``status`` (``"ok"`` when it
         converged), the release point [deg], its offsets [ft], times [s], the opening.
     """
+    from .mission.carp import find_carp
+
     return find_carp(_scenario(scenario))
 
 
@@ -439,6 +462,9 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
         percentiles [lb, s]) and the paths written (dict: ``samples``, ``run``,
         ``summary``, ``plot`` (with a dispersion to draw), ``kml``).
     """
+    from .mission.dispersion import MIN_IMPACTS, ellipse_outlines, impact_arrays, outline_positions
+    from .mission.montecarlo import check_run_inputs, finished_samples, folder_lock, output_folder, run_montecarlo
+
     scenario = _scenario(scenario)
     check_run_inputs(samples, seed, workers, scheduler, output_format)
     directory = output_folder(output)

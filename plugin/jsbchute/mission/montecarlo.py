@@ -53,7 +53,6 @@ from urllib.parse import urlsplit
 import numpy as np
 import pyarrow as pa
 import pyarrow.csv as pa_csv
-import pyarrow.dataset as pa_dataset
 import pyarrow.parquet as pq
 
 from ..coupling.scripts import jsbsim_root
@@ -634,6 +633,8 @@ class ParquetSamples:
                                  "left as it is: give another --output")
         if not parts:
             return SAMPLE_SCHEMA.empty_table()
+        import pyarrow.dataset as pa_dataset  # it imports pandas where installed: only when parts are read
+
         table = pa_dataset.dataset([str(self.path / n) for n in parts], schema=SAMPLE_SCHEMA,
                                    format="parquet").to_table()
         _sample_checks(table, self.path)
