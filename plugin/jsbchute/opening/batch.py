@@ -17,7 +17,7 @@ Examples
 ...                   "porosity": [0.05, 0.05], "max_diameter_ratio": [0.70, 0.70]})
 >>> solved = solve_cases(cases)
 >>> solved.column_names[:2], solved.column("status").to_pylist()
-(['drop', 'weight_lb'], ['ok', 'weight_lb = -1 lb is outside the accepted range (0, inf) lb'])
+(['drop', 'weight_lb'], ['ok', 'weight_lb = -1 lb is outside the accepted range [1, 100000] lb'])
 >>> round(solved.column("filling_time_s")[0].as_py(), 3), solved.column("filling_time_s")[1].as_py()
 (0.732, None)
 """
