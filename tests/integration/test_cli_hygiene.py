@@ -132,6 +132,7 @@ def test_opening_json_is_valid_json_at_any_accepted_input(arguments, capsys):
     ["sensitivity", "--velocities", "10:30:10"],  # the base case may not fill: empty cells, '-' in the report
     ["compare", "--ramp-time", "600"],
 ])
+@pytest.mark.slow
 def test_studies_and_tables_at_the_edges_warn_nothing_and_write_no_nan(arguments, capsys, tmp_path):
     output = [] if arguments[0] == "tables" else ["--output", str(tmp_path)]
     status, out, _ = _run(arguments + output, capsys)
@@ -168,6 +169,7 @@ def test_a_closed_pipe_ends_quietly(arguments):
     assert err == b"", err.decode()
 
 
+@pytest.mark.slow
 def test_a_fresh_interpreter_with_warnings_as_errors_stays_quiet():
     """Imports (Pint, matplotlib, NumPy) and a full command under ``python -W error``."""
     result = _python(*_with(OPENING, velocity="600"), "--solver", "numerical", "--json")
@@ -191,6 +193,7 @@ FULL_DISK_CASES = [
 
 @needs_dev_full
 @pytest.mark.parametrize("arguments, name", FULL_DISK_CASES)
+@pytest.mark.slow
 def test_a_full_disk_is_one_line_naming_the_file(arguments, name, capsys, tmp_path):
     (tmp_path / name).symlink_to(FULL_DISK)
     status, _, err = _run(arguments + ["--output", str(tmp_path)], capsys)

@@ -21,6 +21,7 @@ def test_tables_gives_the_28_calculated_rows():
     assert len(comparison.rows) == 28 and comparison.force_error_percent.shape == (28,)
 
 
+@pytest.mark.slow
 def test_validate_returns_the_scores_and_the_files(tmp_path):
     validation, findings, paths = commands.validate(tmp_path)
     assert len(validation.drops) == 76 and len(paths["figures"]) == 6
@@ -34,6 +35,7 @@ def test_compare_returns_the_statistics(tmp_path):
     assert all(Path(p).is_file() for p in paths.values())
 
 
+@pytest.mark.jsbsim
 def test_a_drop_that_fails_still_writes_what_was_simulated(tmp_path):
     # Released 200 ft above the ground with the deployment 30 s later: it lands first.
     with pytest.raises(DropError) as error:
@@ -47,6 +49,9 @@ def test_unknown_model_is_refused(tmp_path):
         commands.drop_model("nosuch", 1000.0, 200.0, tmp_path)
 
 
+@pytest.mark.jsbsim
+@pytest.mark.dask
+@pytest.mark.slow
 def test_montecarlo_from_a_scenario_object(tmp_path):
     carp, result, paths = commands.montecarlo(load_scenario(G12), 4, tmp_path, seed=5, workers=1, progress=False)
     assert carp["status"] == "ok" and result["ok"] + result["failed"] == 4

@@ -255,7 +255,7 @@ def test_montecarlo_cli_outputs(tmp_path, capsys):
      "deployment.delay_s plus uncertainties.deploy_delay_s reaches 700 s, outside the accepted [0, 600] s"),
     ({"uncertainties.cd": {"distribution": "normal", "mean": 0.75, "sd": 1e308}},
      "uncertainties.cd reaches -inf to inf"),
-    ({"drop_zone.latitude_deg": 85.0}, "drop_zone.latitude_deg = 85 deg is outside the accepted range [-80, 80] deg"),
+    ({"drop_zone.latitude_deg": 89.5}, "drop_zone.latitude_deg = 89.5 deg is outside the accepted range [-89, 89] deg"),
 ])
 def test_bad_scenarios(changes, message, tmp_path, capsys):
     with pytest.raises(InputError) as error:

@@ -26,6 +26,7 @@ def test_validate_writes_report_figures_and_csv(tmp_path, capsys):
     assert "820 lb, 21000 ft" in groups and "all" in groups
 
 
+@pytest.mark.slow
 def test_altitude_study_closed(tmp_path):
     assert main(["altitude-study", "--output", str(tmp_path), "--velocities", "200:400:50"]) == 0
     rows = _rows(tmp_path / "altitude-study.csv")
@@ -49,6 +50,7 @@ def test_altitude_study_trajectory(tmp_path):
     assert float(rows[0]["velocity_fps"]) == pytest.approx(250, rel=0.05)
 
 
+@pytest.mark.slow
 def test_sensitivity_against_section_9(tmp_path, capsys):
     assert main(["sensitivity", "--output", str(tmp_path)]) == 0
     changes = _rows(tmp_path / "sensitivity-changes.csv")

@@ -75,10 +75,8 @@ DISTRIBUTIONS = {"normal": ("mean", "sd"), "uniform": ("low", "high"), "triangul
 #: The accepted range of each number of a scenario, by key (a wind profile's
 #: points take those of the constant wind's keys).
 LIMITS = {
-    # JSBSim's drops of this project's models fail beyond about 81.5 deg: in the vertical
-    # still-air descent there, systems/parachute-reactions.xml takes the square root of
-    # 1 - sin^2(gamma) < 0 (rounding) and the state turns NaN (measured on both examples).
-    "drop_zone.latitude_deg": Limit(-80.0, 80.0, "deg"),
+    # Short of the poles, where the local north and east of the tangent plane are undefined.
+    "drop_zone.latitude_deg": Limit(-89.0, 89.0, "deg"),
     "drop_zone.longitude_deg": Limit(-180.0, 180.0, "deg"),
     "drop_zone.elevation_ft": Limit(-1000.0, 20000.0, "ft"),
     "aircraft.altitude_ft": Limit(-1000.0, 60000.0, "ft"),

@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..coupling.drop import Drop, Status
 from ..errors import DropError, InputError, Limit
 from ..opening import solve_opening
 from ..opening.baselines import RAMP_TIME_LIMIT, instant_opening, ramped_opening
@@ -259,6 +258,8 @@ def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=N
         (weight [lb], altitude [ft]) -> (snatch velocities [ft/s], peak forces
         [lb], filling times [s]) of the drops that filled.
     """
+    from ..coupling.drop import Drop, Status  # JSBSim loads for the drops only
+
     points = {}
     porosity_at = {w: TableIVPorosity(w) for w in weights}
     with tempfile.TemporaryDirectory(prefix="jsbchute-study-") as scratch:
