@@ -258,9 +258,11 @@ def _run_drop(args):
         with _stdout_to_stderr():
             result, paths = _drop_of(args)
     except DropError as error:
-        if error.paths:
-            print(f"what was simulated is in {error.paths['history']}", file=sys.stderr)
-        raise
+        if not error.paths:
+            raise
+        # One line: the failure, then where what was simulated is.
+        raise DropError(f"{error}; what was simulated is in {error.paths['history']}", error.result,
+                        error.status) from None
     print(summary_json(result) if args.json else drop_summary(result.summary))
     print(f"wrote {', '.join(str(p) for p in paths.values())}", file=sys.stderr)
     return 0
@@ -484,6 +486,9 @@ def _interrupted(args):
         return f"interrupted; what was finished is in {args.output}"
     if args.command == "drop":
         return "interrupted; the drop's outputs were not written"
-    if args.command == "tables" or (args.command == "opening" and not args.cases):
-        return "interrupted"
-    return "interrupted; the rows finished so far are in the output CSV"
+    if args.command == "montecarlo":
+        return f"interrupted; the samples finished so far are in {args.output}: --resume runs the rest"
+    if args.command == "opening" and args.cases:
+        # Interrupted before the batch's writer was open (past that, the batch says what it kept).
+        return f"interrupted before any row was solved; {args.output} was not written"
+    return "interrupted"

@@ -73,9 +73,12 @@ settled (their rate is zero and, as in the paper, the model of the opening
 ends), and only the full canopy's drag acts until ground contact.
 """
 
+import contextlib
 import enum
+import io
 import math
 import os
+import sys
 import tempfile
 import warnings
 from collections.abc import Callable
@@ -323,6 +326,8 @@ class Drop:
         search = Path(root) if root else jsbsim_root()
         if not path.is_file() and (search / path).is_file():
             path = search / path
+        if path.is_dir() or (search / path).is_dir():
+            raise DropError(f"run script {script} is a folder; give a JSBSim run script (.xml)")
         if not path.is_file():
             raise DropError(f"run script {script} does not exist (looked in . and {search})")
         self.script = path.resolve()
@@ -416,13 +421,18 @@ class Drop:
         fdm.set_debug_level(0)
         if self.planet is not None and not fdm.load_planet(str(self.planet), False):
             raise DropError(f"planet file {self.planet} could not be loaded")
+        # JSBSim's logger prints what it finds wrong with a file: kept for the one-line error.
+        said = io.StringIO()
         try:
-            loaded = fdm.load_script(str(self.script))
+            with contextlib.redirect_stdout(said):
+                loaded = fdm.load_script(str(self.script))
         except Exception as error:  # noqa: BLE001 - JSBSim raises its own types for XML it cannot read
-            raise DropError(f"run script {self.script} could not be loaded: {str(error).strip()}") from None
+            what = _one_line(str(error)) or _one_line(said.getvalue())
+            raise DropError(f"run script {self.script} could not be loaded: {what}") from None
         if not loaded:
             raise DropError(f"run script {self.script} could not be loaded (does its model exist under "
-                            f"{self.root / 'aircraft'}?)")
+                            f"{self.root / 'aircraft'}?)" + _jsbsim_said(said))
+        sys.stdout.write(said.getvalue())
         step = fdm.get_delta_t()
         if STEP_LIMIT.violated(step):
             raise DropError(f"{self.script}: its run step " + STEP_LIMIT.message("dt", step)
@@ -509,6 +519,17 @@ class _Phase:
     after_step: Callable | None = None
     next: Callable | None = None
     landing_label: str | None = None
+
+
+def _one_line(text):
+    """``text`` with its lines joined by '; ' (JSBSim's messages span several)."""
+    return "; ".join(line.strip() for line in text.splitlines() if line.strip())
+
+
+def _jsbsim_said(said):
+    """What JSBSim printed while loading, as a clause of a one-line message ('' if nothing)."""
+    text = _one_line(said.getvalue())
+    return f" (JSBSim: {text})" if text else ""
 
 
 def _nodes(fdm, names, accessor):

@@ -168,8 +168,8 @@ def _floats(column, name):
             reasons.setdefault(int(row), f"{name} = {text[row].as_py()!r} is not a finite number")
     elif pa.types.is_integer(kind) or pa.types.is_floating(kind) or pa.types.is_decimal(kind):
         values = pc.cast(column, pa.float64()).to_numpy(zero_copy_only=False)
-        missing = column.is_null().to_numpy(zero_copy_only=False) | np.isnan(values)
-        for row in np.flatnonzero(np.isinf(values)):
+        missing = column.is_null().to_numpy(zero_copy_only=False)
+        for row in np.flatnonzero(~missing & ~np.isfinite(values)):
             reasons[int(row)] = f"{name} = {values[row]} is not a finite number"
     else:
         raise InputError(f"column {name} holds {kind} values, not numbers")

@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
+import pyarrow.compute as pc
 import pyarrow.csv as arrow_csv
 
 from ..errors import InputError
@@ -485,6 +486,7 @@ class CaseWriter:
             self._in_flight = None
 
     def _write_now(self, table):
+        table = _finite_or_null(table)
         try:
             if self.format == "csv":
                 header = self._finished_bytes == 0
@@ -592,3 +594,24 @@ class CaseWriter:
     def __exit__(self, kind, error, trace):
         if not self._settled:
             self.discard()
+
+
+def _finite_or_null(table):
+    """``table`` with every NaN or infinite float (a cell passed through from a typed file) made null.
+
+    Parameters
+    ----------
+    table : pyarrow.Table
+        Rows to write.
+
+    Returns
+    -------
+    pyarrow.Table
+        The same columns; no output holds NaN or inf.
+    """
+    for index, field in enumerate(table.schema):
+        if pa.types.is_floating(field.type):
+            column = table.column(index)
+            if not pc.all(pc.is_finite(column)).as_py():
+                table = table.set_column(index, field, pc.if_else(pc.is_finite(column), column, None))
+    return table

@@ -12,6 +12,8 @@ References
    The Aeronautical Journal, vol. 76, no. 744, December 1972, Tables IV and V.
 """
 
+import math
+
 import numpy as np
 
 from ..errors import InputError, Limit
@@ -134,7 +136,10 @@ def porosity_table(name, weight_lb=None):
     """
     key = str(name).lower()
     if key == "table-iv":
-        return TableIVPorosity(round(weight_lb) if weight_lb is not None else None)
+        # The table has three weights; anything else (an absurd or infinite weight too) is refused by name.
+        weight = None if weight_lb is None else float(weight_lb)
+        known = weight is not None and math.isfinite(weight) and round(weight) in TABLE_IV
+        return TableIVPorosity(round(weight) if known else weight_lb)
     if key == "table-v":
         return TableVPorosity()
     raise InputError(f"porosity table {name!r} is not known; accepted: {', '.join(POROSITY_TABLES)}")
