@@ -37,6 +37,7 @@ import asyncio
 import contextlib
 import csv
 import json
+import logging
 import math
 import numbers
 import os
@@ -250,8 +251,9 @@ def _dask_client(scheduler, workers):
         with client:
             yield client
         return
+    # Dask's own log lines (a worker's cancelled tasks on Ctrl-C, say) are kept from the user below errors.
     with LocalCluster(n_workers=workers or os.cpu_count(), threads_per_worker=1, processes=True,
-                      dashboard_address=None) as cluster, Client(cluster) as client:
+                      dashboard_address=None, silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         yield client
 
 
