@@ -6,7 +6,6 @@ on one line of stderr with exit status 2.
 
 import argparse
 import contextlib
-import importlib.metadata
 import math
 import os
 import signal
@@ -14,7 +13,12 @@ import sys
 import threading
 from pathlib import Path
 
-from . import commands
+# One BLAS thread: nothing here does multi-threaded linear algebra, and starting OpenBLAS's
+# threads as NumPy loads costs every command (a batch of 100,000 cases included) about 50 ms.
+# Set before NumPy loads; the Monte Carlo's worker processes inherit it (one per core).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from . import commands  # after the environment it needs
 from .errors import DropError, InputError
 from .opening import THEORIES
 from .opening.model import VELOCITY_LIMIT, WEIGHT_LIMIT
@@ -54,10 +58,23 @@ class _Parser(argparse.ArgumentParser):
 
 def _version():
     """The installed package's version, as ``jsbchute --version`` prints it."""
+    import importlib.metadata  # here: looking the version up costs every other command some 30 ms
+
     try:
         return importlib.metadata.version("jsbchute")
     except importlib.metadata.PackageNotFoundError:
         return "unknown (jsbchute is not installed; run from a source tree)"
+
+
+class _VersionAction(argparse.Action):
+    """``--version``: the version, looked up only when asked for."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, help="print the version and exit")
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(f"{parser.prog} {_version()}")
+        parser.exit(0)
 
 
 def _stdout_to_stderr():
@@ -430,7 +447,7 @@ def build_parser():
     argparse.ArgumentParser
     """
     parser = _Parser(prog="jsbchute", description="Parachute opening dynamics for JSBSim trajectories.")
-    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
+    parser.add_argument("--version", action=_VersionAction)
     subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _opening_parser(subparsers)
     _tables_parser(subparsers)
