@@ -286,8 +286,13 @@ def _run_drop(args):
 
 
 def _numbers(text, name):
+    """The comma-separated numbers of ``--name``; an empty item (``200,,440``) is refused, not skipped."""
+    parts = text.split(",")
+    given = [bool(part.strip()) for part in parts]
+    if any(given) and not all(given):
+        raise InputError(f"--{name} = {text!r} has an empty item; give numbers separated by commas")
     try:
-        return [float(part) for part in text.split(",") if part.strip()]
+        return [float(part) for part in parts if part.strip()]
     except ValueError:
         raise InputError(f"--{name} = {text!r}: give numbers separated by commas") from None
 

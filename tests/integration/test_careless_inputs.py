@@ -59,3 +59,9 @@ def test_nan_and_inf_from_a_typed_file_never_reach_the_output(tmp_path, capsys):
     assert [row["note"] for row in rows] == [1.0, None, None]
     assert [row["status"] for row in rows[1:]] == ["weight_lb = nan is not a finite number",
                                                    "weight_lb = inf is not a finite number"]
+
+
+def test_an_empty_item_in_a_list_is_refused(capsys):
+    status, _, err = _run(["altitude-study", "--weights", "200,,440"], capsys)
+    assert status == 2 and err == ("jsbchute altitude-study: error: --weights = '200,,440' has an empty item; "
+                                   "give numbers separated by commas\n")
