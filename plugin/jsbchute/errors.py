@@ -35,6 +35,24 @@ class DropError(InputError):
         self.paths = {}
 
 
+def cannot_write(path, error):
+    """The error to raise for ``path`` when writing it failed with ``error``.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file or folder.
+    error : OSError
+        What the system said.
+
+    Returns
+    -------
+    InputError
+        ``cannot write PATH: REASON`` (for example "No space left on device").
+    """
+    return InputError(f"cannot write {path}: {error.strerror or error}")
+
+
 @dataclass(frozen=True)
 class Limit:
     """The accepted range of one input, or its accepted values (:meth:`one_of`).

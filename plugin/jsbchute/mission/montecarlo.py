@@ -57,7 +57,7 @@ import pyarrow.csv as pa_csv
 import pyarrow.parquet as pq
 
 from ..coupling.scripts import jsbsim_root
-from ..errors import InputError, Limit
+from ..errors import InputError, Limit, cannot_write
 from ..output.tables import RowWriter, prepare_output, write_json
 from .carp import SAMPLE_COLUMNS, find_carp, run_samples
 from .dispersion import dispersion
@@ -562,7 +562,7 @@ class CsvSamples:
                         rows.write(row)
                 yield write
         except OSError as error:  # a full disk: in a write, or in the last flush as the file closes
-            raise _write_error(f"cannot write {self.path}: {error.strerror or error}") from None
+            raise _write_error(cannot_write(self.path, error)) from None
         except InputError as error:  # the same, as RowWriter reports it
             raise _write_error(str(error)) from None
 
@@ -667,7 +667,7 @@ class ParquetSamples:
         try:
             self.path.mkdir(exist_ok=True)
         except OSError as error:
-            raise _write_error(f"cannot write {self.path}: {error.strerror or error}") from None
+            raise _write_error(cannot_write(self.path, error)) from None
         pending = []
         last_part = time.monotonic()
 
@@ -705,7 +705,7 @@ class ParquetSamples:
         except OSError as error:
             with contextlib.suppress(OSError):
                 temporary.unlink()
-            raise _write_error(f"cannot write {self.path}: {error.strerror or error}") from None
+            raise _write_error(cannot_write(self.path, error)) from None
 
 
 def sample_store(directory, output_format="csv"):

@@ -34,7 +34,7 @@ import pyarrow as pa
 import pyarrow.compute as pc
 import pyarrow.csv as arrow_csv
 
-from ..errors import InputError
+from ..errors import InputError, cannot_write
 
 #: The file formats by extension.
 FORMATS = {".csv": "csv", ".parquet": "parquet", ".pq": "parquet"}
@@ -447,7 +447,7 @@ class CaseWriter:
             os.close(handle)
             self._sink = pa.OSFile(name, "wb")
         except OSError as error:
-            raise InputError(f"cannot write {self.path}: {error.strerror}") from None
+            raise cannot_write(self.path, error) from None
         self.temporary = Path(name)
         self._parquet = None
         self._thread = ThreadPoolExecutor(max_workers=1, thread_name_prefix="jsbchute-writer")
@@ -500,7 +500,7 @@ class CaseWriter:
                 self._parquet.write_table(table)
             self.rows += table.num_rows
         except OSError as error:
-            raise InputError(f"cannot write {self.path}: {error.strerror or error}") from None
+            raise cannot_write(self.path, error) from None
         except (pa.ArrowInvalid, pa.ArrowNotImplementedError, pa.ArrowTypeError) as error:
             raise InputError(f"cannot write {self.path}: {str(error).splitlines()[0]}") from None
 
@@ -540,7 +540,7 @@ class CaseWriter:
             os.replace(self.temporary, self.path)
         except OSError as error:
             self.discard()
-            raise InputError(f"cannot write {self.path}: {error.strerror or error}") from None
+            raise cannot_write(self.path, error) from None
         except InputError:
             self.discard()
             raise

@@ -3,7 +3,7 @@
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from .tables import cannot_write
+from ..errors import cannot_write
 
 
 def write_kml(path, scenario_name, target_deg, release_deg, impacts, ellipses_deg):

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import cannot_write
 from ..paper import FIGURES
 
 
@@ -31,7 +31,7 @@ def save_figure(figure, path, dpi=100):
     try:
         figure.savefig(path, dpi=dpi)
     except OSError as error:
-        raise InputError(f"cannot write {path}: {error.strerror or error}") from None
+        raise cannot_write(path, error) from None
     finally:
         _pyplot().close(figure)
     return path

@@ -15,26 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, cannot_write
 from .plots import plot_drop, save_figure
-
-
-def cannot_write(path, error):
-    """The error to raise for ``path`` when writing it failed with ``error``.
-
-    Parameters
-    ----------
-    path : str or Path
-        The file or folder.
-    error : OSError
-        What the system said.
-
-    Returns
-    -------
-    InputError
-        ``cannot write PATH: REASON`` (for example "No space left on device").
-    """
-    return InputError(f"cannot write {path}: {error.strerror or error}")
 
 
 def _cell(value, digits):
