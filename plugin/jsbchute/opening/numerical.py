@@ -99,13 +99,22 @@ class _Case:
         return new
 
 
-def _rates(case, T, v, gamma, t_f):
-    """Time derivatives dv/dt, dgamma/dt, dV/dt and the eqn 1 terms at T."""
-    schedule = InflationSchedule(case.drag_area, case.diameter, t_f, case.n,
-                                 start_area_fraction=case.start_area_fraction,
-                                 end_area_fraction=case.end_area_fraction, start_drag_area_ft2=case.start_drag_area)
+def _unit_schedule(case):
+    """The cases' inflation schedule at a filling time of 1 s: its air-mass rate scales as 1 / t_f."""
+    return InflationSchedule(case.drag_area, case.diameter, 1.0, case.n, start_area_fraction=case.start_area_fraction,
+                             end_area_fraction=case.end_area_fraction, start_drag_area_ft2=case.start_drag_area)
+
+
+def _rates(case, T, v, gamma, t_f, schedule=None):
+    """Time derivatives dv/dt, dgamma/dt, dV/dt and the eqn 1 terms at T.
+
+    ``schedule`` is :func:`_unit_schedule` of ``case``, built once by a caller that
+    evaluates the rates many times (the Runge-Kutta loop).
+    """
+    schedule = schedule or _unit_schedule(case)
     rho, D_o = case.density, case.diameter
-    s, drag_area, added_mass, added_mass_rate = schedule.evaluate(T, rho)
+    s, drag_area, added_mass, unit_rate = schedule.evaluate(T, rho)
+    added_mass_rate = unit_rate / t_f
     solid_mass = case.payload_mass + case.canopy_mass
     total_mass = solid_mass + added_mass
     drag = 0.5 * rho * drag_area * v**2
@@ -128,9 +137,10 @@ def _integrate(case, t_f, steps, store=False):
     h = u[1] - u[0]
     state = np.stack([case.v0.astype(float), case.gamma0.astype(float), case.start_volume + np.zeros_like(t_f)])
     nodes = [state] if store else None
+    schedule = _unit_schedule(case)
 
     def derivative(u_value, y):
-        dv, dgamma, dV, _ = _rates(case, u_value**2, y[0], y[1], t_f)
+        dv, dgamma, dV, _ = _rates(case, u_value**2, y[0], y[1], t_f, schedule)
         return np.stack([dv, dgamma, dV]) * (2.0 * u_value * t_f)
 
     for k in range(steps):
