@@ -16,6 +16,11 @@ history and summary):
 * ``default``: ``jsbchute drop SCRIPT --no-plot``, with the step fitted to the
   settled descent.
 
+Before timing, jsbchute's bytecode is compiled (as ``pip install`` does): where
+``PYTHONDONTWRITEBYTECODE`` is set, as on this project's machines, every jsbchute
+process would otherwise compile its modules again, some 45 ms that an installed
+jsbchute never spends.
+
 It prints the medians and the issue's targets: fixed at most 1.1 x bare, default
 at most 0.4 x bare; then the same three flights in this process (loading the model
 and flying it, no start-up, imports or files), where the fixed costs of a process
@@ -23,6 +28,7 @@ do not hide the flight's.
 """
 
 import argparse
+import compileall
 import os
 import statistics
 import subprocess
@@ -86,8 +92,11 @@ def main():
     if args.bare:
         fly_bare(Path(args.bare[0]), Path(args.bare[1]))
         return
+    import jsbchute
     from jsbchute import Drop
     from jsbchute.coupling.scripts import jsbsim_root
+
+    compileall.compile_dir(Path(jsbchute.__file__).parent, quiet=1)
 
     root = jsbsim_root()
     reference = Drop(args.script, fixed_step=True).run().summary

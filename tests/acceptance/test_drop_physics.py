@@ -12,6 +12,7 @@
 import numpy as np
 import pytest
 from jsbchute import Canopy, Drop, DropError, solve_opening
+from jsbchute.coupling.drop import SETTLED_ACCELERATION_G
 from jsbchute.coupling.scripts import release_initialization
 from jsbchute.physics.atmosphere import SEA_LEVEL_DENSITY
 
@@ -180,4 +181,5 @@ def test_every_step_is_recorded_until_the_opening_has_settled():
     assert history["phase"][last[1]] == "descending"
     velocity = np.stack([history[f"v_{axis}_fps"][last] for axis in ("north", "east", "down")])
     acceleration = np.linalg.norm(velocity[:, 1] - velocity[:, 0]) / np.diff(history["time_s"][last])[0]
-    assert acceleration < 0.1 * 32.174, "settled: the acceleration within 0.1 g of the steady descent's"
+    assert acceleration < SETTLED_ACCELERATION_G * 32.174, (
+        f"settled: the acceleration within {SETTLED_ACCELERATION_G} g of the steady descent's")

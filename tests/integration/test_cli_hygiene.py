@@ -230,8 +230,8 @@ def test_a_drop_whose_output_folder_is_a_file_writes_nothing(capsys, tmp_path):
 @needs_dev_full
 @pytest.mark.parametrize("name", ["history.csv", "summary.json", "drop.png"])
 def test_a_drop_on_a_full_disk(name, capsys, tmp_path):
-    # JSON is written to a temporary file and renamed: the disk fills under the temporary name.
-    (tmp_path / (f".{name}.tmp" if name.endswith(".json") else name)).symlink_to(FULL_DISK)
+    # The history and the JSON are written to a temporary file and renamed: the disk fills under its name.
+    (tmp_path / (f".{name}.tmp" if name.endswith((".json", ".csv")) else name)).symlink_to(FULL_DISK)
     status, _, err = _run(["drop", "--output", str(tmp_path)], capsys)
     assert status == 2 and err == f"jsbchute drop: error: cannot write {tmp_path / name}: No space left on device\n"
 

@@ -27,12 +27,14 @@ BASE = {"drop_zone": {"latitude_deg": 35.0, "longitude_deg": -79.0, "elevation_f
         "load": {"model": "g12-a22"}, "deployment": {"static_line_ft": 15.0}}
 
 #: JSBSim's density against the sounding's at every history row: the issue asks for 1 %; measured
-#: 5.1e-5 (4e-5 of it the two gas constants, JSBSim's 1716.56 and ours 1716.49 ft lbf / (slug R)).
+#: 2.4e-4 with the air written every 25 ft of descent, JSBSim's own lapse rates carrying it in between
+#: (4e-5 of it the two gas constants, JSBSim's 1716.56 and ours 1716.49 ft lbf / (slug R)).
 DENSITY_REQUIRED = 0.01
-DENSITY_MEASURED = 2e-4
+DENSITY_MEASURED = 3e-4
 #: A sounding of the standard atmosphere's temperature and pressure moves the CARP's drift by this
-#: at most [ft] (measured 2e-5 ft: the log-pressure interpolation between its 500 ft levels).
-STANDARD_SOUNDING_DRIFT_FT = 1e-3
+#: at most [ft] (measured 0.005 ft: the log-pressure interpolation between its 500 ft levels, carried
+#: 25 ft between writes by JSBSim's lapse rates).
+STANDARD_SOUNDING_DRIFT_FT = 0.01
 #: Identical loads of a still-air stick land one ground speed x interval apart within this [ft]
 #: (measured 0.003 ft: their snatch states are the same; what is left is the ellipsoid's curvature).
 STICK_SPACING_FT = 0.05

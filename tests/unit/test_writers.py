@@ -9,7 +9,16 @@ import pytest
 from jsbchute import InputError
 from jsbchute.output.kml import write_kml
 from jsbchute.output.plots import plot_variations, save_figure
-from jsbchute.output.tables import RowWriter, json_ready, json_text, prepare_output, write_json, write_rows, write_text
+from jsbchute.output.tables import (
+    RowWriter,
+    json_ready,
+    json_text,
+    prepare_output,
+    write_columns,
+    write_json,
+    write_rows,
+    write_text,
+)
 
 FULL_DISK = Path("/dev/full")
 needs_dev_full = pytest.mark.skipif(not FULL_DISK.exists(), reason="no /dev/full on this system")
@@ -24,6 +33,17 @@ def test_non_finite_values_are_empty_cells_and_json_nulls(tmp_path):
     assert json_ready(value) == {"x": None, "y": [None, 3], "z": [1.0, None], "t": [1.0]}
     assert json.loads(json_text(value)) == {"x": None, "y": [None, 3], "z": [1.0, None], "t": [1.0]}
     assert "NaN" not in write_json(tmp_path / "v.json", value).read_text()
+
+
+def test_a_table_of_columns_is_the_csv_its_rows_would_make(tmp_path):
+    """write_columns (a drop's history) writes what the csv module and RowWriter's cells write, quoting included."""
+    columns = {"t": np.array([0.0, 1 / 3, np.nan, np.inf]), "phase": np.array(["a", 'b, "c"', "a", "d\ne"]),
+               "n": np.array([1, 2, 3, 4]), "mixed": np.array([None, 2.5, "x", -np.inf], dtype=object)}
+    by_rows = write_rows(tmp_path / "rows.csv", list(columns),
+                         [dict(zip(columns, row)) for row in zip(*columns.values())], digits=9)
+    by_columns = write_columns(tmp_path / "columns.csv", columns, digits=9)
+    assert by_columns.read_bytes() == by_rows.read_bytes()
+    assert not list(tmp_path.glob(".*.tmp")), "no temporary file is left behind"
 
 
 def _enospc(*args, **kwargs):

@@ -21,9 +21,10 @@ acceleration is within :data:`SETTLED_ACCELERATION_G` of none), ``descending``,
 inflates and until the system settles, every step is prepared and recorded in
 Python, at the script's step or the finer one an inflation needs; otherwise
 JSBSim is stepped with only the ground and the watched commands checked between
-steps, a history row every :data:`COARSE_RECORD_INTERVAL_S`, and, once nothing is
-left to deploy, a step fitted to the descent (:meth:`_Simulation._descent_step`;
-``fixed_step`` keeps the script's).
+steps, a history row every :data:`COARSE_RECORD_INTERVAL_S`. Once nothing is left to
+deploy, the transient after each full inflation and the settled descent are flown
+at a step fitted to the motion (:mod:`jsbchute.coupling.steps`; ``fixed_step`` keeps
+the script's).
 
 The force on the system during inflation
 ----------------------------------------
@@ -112,8 +113,10 @@ from .reactions import (
     OTHER_ALONG_PATH,
     RELEASE_CONSTANTS,
     RISER,
+    TOTAL_AIR_MASS,
 )
 from .scripts import drop_script, jsbsim_root, release_initialization, script_root
+from .steps import fitted_step, ground_approach_s
 
 #: Columns of a drop's time history.
 HISTORY_COLUMNS = (
@@ -124,20 +127,15 @@ HISTORY_COLUMNS = (
 #: History rows are kept at every step while a canopy deploys or inflates and until
 #: the system settles, and every this many seconds otherwise.
 COARSE_RECORD_INTERVAL_S = 0.5
-#: A wind profile (and a measured air) is written to JSBSim every this many seconds while a
-#: canopy deploys, inflates or settles, and in the quiet descent every WIND_UPDATE_FT of
-#: altitude (at most every COARSE_RECORD_INTERVAL_S), each time for the altitude halfway to the next.
+#: A wind profile (and a measured air) is written to JSBSim every WIND_UPDATE_FT of descent (at
+#: least every WIND_INTERVAL_S, at most every COARSE_RECORD_INTERVAL_S; every WIND_INTERVAL_S
+#: with ``fixed_step``), each time for the altitude halfway to the next: the wind held over an
+#: interval is the mean of a profile linear across it.
 WIND_INTERVAL_S = 0.1
-WIND_UPDATE_FT = 5.0
-#: Step control in the settled descent (:meth:`_Simulation._descent_step`): this fraction of
-#: the descent's time constant v / (2 g), at most MAX_DESCENT_STEP_S, and the script's step
-#: within GROUND_APPROACH_S of the ground (so that ground contact comes as at the script's step).
-DESCENT_STEP_FRACTION = 1.0 / 3.0
-MAX_DESCENT_STEP_S = 0.1
-GROUND_APPROACH_S = 2.0
+WIND_UPDATE_FT = 25.0
 #: After full inflation every step is recorded until the transient has settled: the
 #: acceleration within this many g of the steady descent's (none).
-SETTLED_ACCELERATION_G = 0.1
+SETTLED_ACCELERATION_G = 0.2
 #: While the system settles in a drop kept for its summary, its acceleration is checked this often [s].
 SETTLE_CHECK_S = 0.05
 
@@ -336,11 +334,12 @@ class Drop:
         (:func:`~jsbchute.coupling.atmosphere.write_air`). Without it JSBSim's
         standard atmosphere.
     fixed_step : bool
-        Fly the whole drop at the run script's step, the reference for accuracy.
-        By default the settled descent, with nothing left to deploy, is flown at
-        a longer step fitted to it (:data:`DESCENT_STEP_FRACTION` of its time
-        constant, at most :data:`MAX_DESCENT_STEP_S`, the script's again near the
-        ground).
+        Fly the whole drop at the run script's step, the wind profile followed
+        every :data:`WIND_INTERVAL_S`: the reference for accuracy. By default,
+        once nothing is left to deploy, the transient after a full inflation and
+        the settled descent are flown at a longer step fitted to the motion
+        (:func:`~jsbchute.coupling.steps.fitted_step`, the script's again near the
+        ground), and the wind written every :data:`WIND_UPDATE_FT` of descent.
 
     Raises
     ------
@@ -612,7 +611,7 @@ class _Simulation:
     with Python in it, while a canopy deploys or inflates and until the system
     settles; :meth:`_quiet_steps`, JSBSim stepped with only the ground and the
     watched commands checked between steps, in chunks that end at the next row,
-    wind update or timer, at a step fitted to the descent (:meth:`_descent_step`).
+    wind update or timer, at a step fitted to the descent (:meth:`_fitted_step`).
     """
 
     def __init__(self, fdm, canopies, solver, source, wind, max_time_s, stop_after_inflation, fixed_step, air=None,
@@ -643,6 +642,8 @@ class _Simulation:
             "wind_down": "atmosphere/total-wind-down-fps",
             "density": "atmosphere/rho-slugs_ft3", "sea_level_density": "atmosphere/rho-sl-slugs_ft3",
             "alpha": "aero/alpha-rad", "beta": "aero/beta-rad", "vt": "velocities/vt-fps", "epa": "position/epa-rad",
+            "aero_drag": "forces/fwx-aero-lbs", "air_mass": TOTAL_AIR_MASS,
+            "p": "velocities/p-rad_sec", "q": "velocities/q-rad_sec", "r": "velocities/r-rad_sec",
             "latitude_gc": "position/lat-gc-rad", "radius": "position/radius-to-vehicle-ft",
             **{f"magnitude_{k}": f"{force}/{MAGNITUDE}" for k, force in enumerate(FORCES)},
             **{f"external_{axis}": f"forces/fb{axis}-external-lbs" for axis in "xyz"},
@@ -696,6 +697,8 @@ class _Simulation:
         self.acceleration = math.inf
         self.next_record_s = read.time()
         self.next_wind_s = read.time()
+        #: When the quiet loop chooses its step again (at each row, and where the ground approach begins).
+        self.next_step_s = read.time()
         #: The history's ``canopies`` text, and the canopies' states and stages it was made for.
         self.label_key = None
         self.label = ""
@@ -783,11 +786,10 @@ class _Simulation:
                 if outcome is not None or not self._busy() or not self._coasting():
                     return outcome
                 self._update_air(now)
-                wanted = parachute.step_wanted(now)
-                dt = self.script_dt if wanted is None else min(self.script_dt, wanted)
+                dt = self._busy_step(now)
                 self._set_step(dt)
                 end = min(self.next_record_s, self.next_wind_s, parachute.step_changes_at(now),
-                          parachute.disreef_time_s if parachute.state == OPEN and parachute.pending else math.inf,
+                          self._next_disreef(),
                           now + SETTLE_CHECK_S if self.settling else math.inf)
                 steps = max(1, math.floor((end - now) / dt + 1e-9))
                 for step in range(steps):
@@ -891,7 +893,7 @@ class _Simulation:
             How the drop ended, or None when a command is set or a disreef is due.
         """
         watched = self._watched_commands()
-        disreef = min((p.disreef_time_s for p in self.parachutes if p.state == OPEN and p.pending), default=math.inf)
+        disreef = self._next_disreef()
         winds = self.wind is not None or self.air is not None
         legacy_distance = self.write_legacy_distance is not None and not self.deployed
         run, on_ground, time = self.fdm.run, self.read.on_ground, self.read.time
@@ -905,12 +907,20 @@ class _Simulation:
                 if now > self.max_time_s:
                     return Status.TIME_LIMIT
                 self.write.other_along_path(self._other_along_path())
-                dt = self._descent_step()
-                self._set_step(dt)
+                self.next_step_s = now
+            if now >= self.next_step_s - 1e-9:
+                self._set_step(self._fitted_step())
+                read = self.read
+                self.next_step_s = (now + ground_approach_s(read.height(), read.v_down())
+                                    if self.dt > self.script_dt else math.inf)
             if winds and now >= self.next_wind_s - 1e-9:
-                self._write_wind(now, quiet=True)
-            end = min(self.next_record_s, self.next_wind_s if winds else math.inf, disreef)
-            for _ in range(max(1, math.ceil((end - now) / self.dt - 1e-9))):
+                self._write_wind(now)
+            end = min(self.next_record_s, self.next_wind_s if winds else math.inf, disreef, self.next_step_s)
+            steps = max(1, math.ceil((end - now) / self.dt - 1e-9))
+            if end == disreef:
+                # The chunk's steps end on the cutters' time.
+                self._set_step((disreef - now) / steps)
+            for _ in range(steps):
                 if on_ground() >= 0.5:
                     return self._landed()
                 if legacy_distance:
@@ -921,29 +931,35 @@ class _Simulation:
                     if commanded():
                         return None
 
-    def _descent_step(self):
-        """The step of the quiet loop [s]: the script's, or longer in a descent with nothing left to deploy.
+    def _next_disreef(self):
+        """When the next reefed stage's cutters fire [s] (inf when none is waiting)."""
+        return min((p.disreef_time_s for p in self.parachutes if p.state == OPEN and p.pending), default=math.inf)
 
-        The criterion: a fraction :data:`DESCENT_STEP_FRACTION` of the descent's
-        time constant v / (2 g) (a drag-dominated descent's relaxation time, 0.3 s
-        at 20 ft/s; JSBSim's second-order Adams-Bashforth integrator is stable for
-        steps up to it), at most :data:`MAX_DESCENT_STEP_S`; the script's step while a
-        canopy is stowed (its run-script events, at an altitude or a speed, must
-        fire where they would), with ``fixed_step``, and within
-        :data:`GROUND_APPROACH_S` of the ground at the present descent rate.
-        """
+    def _fitted_step(self):
+        """The step [s] with nothing deploying or inflating: :func:`~jsbchute.coupling.steps.fitted_step` of
+        the present state, or the script's with ``fixed_step``, while a canopy is stowed (its run-script
+        events, at an altitude or a speed, must fire where they would) and in the ground approach."""
         if self.fixed_step or any(p.state == STOWED for p in self.parachutes):
             return self.script_dt
         read = self.read
-        if read.height() < max(read.v_down(), 0.0) * GROUND_APPROACH_S:
+        if ground_approach_s(read.height(), read.v_down()) == 0.0:
             return self.script_dt
-        constant = self._air_velocity()[3] / (2.0 * STANDARD_GRAVITY)
-        return max(self.script_dt, min(MAX_DESCENT_STEP_S, DESCENT_STEP_FRACTION * constant))
+        rate = math.sqrt(read.p() ** 2 + read.q() ** 2 + read.r() ** 2)
+        return fitted_step(self.script_dt, self._air_velocity()[3], read.magnitude_0() + read.aero_drag(),
+                           self.body_mass + read.air_mass(), rate)
+
+    def _busy_step(self, now):
+        """The coming busy step [s]: the inflations' (:meth:`~jsbchute.coupling.parachute.Parachute.step_wanted`),
+        else the script's; shorter where it would pass a reefed stage's cutters, so that a disreef comes at its
+        time."""
+        dt = min([self.script_dt, *(step for step in (p.step_wanted(now) for p in self.parachutes)
+                                    if step is not None)])
+        until = self._next_disreef() - now
+        return until if 1e-9 < until < dt else dt
 
     def _prepare_step(self, now):
-        """The coming busy step: its length (the inflations' and the script's), the lines paid out, the air."""
-        wanted = [step for step in (p.step_wanted(now) for p in self.parachutes) if step is not None]
-        dt = min([self.script_dt, *wanted])
+        """The coming busy step: its length (:meth:`_busy_step`), the lines paid out, the air."""
+        dt = self._busy_step(now)
         self._set_step(dt)
         deploying = [p for p in self.parachutes if p.state == DEPLOYING]
         if deploying:
@@ -959,7 +975,7 @@ class _Simulation:
         every :data:`WIND_INTERVAL_S` (the forces at every step for a model with other external reactions)."""
         if now >= self.next_wind_s - 1e-9:
             if self.wind is not None or self.air is not None:
-                self._write_wind(now, quiet=False)
+                self._write_wind(now)
             else:
                 self.next_wind_s = now + WIND_INTERVAL_S
             if not self.other_reactions:
@@ -967,26 +983,26 @@ class _Simulation:
         if self.other_reactions:
             self.write.other_along_path(self._other_along_path())
 
-    def _write_wind(self, now, quiet):
+    def _write_wind(self, now):
         """The wind profile's wind and the measured air, for the time until the next update.
 
-        The wind at the altitude the load will pass halfway to the next update (JSBSim
-        holds it until then), the air where the load is: every :data:`WIND_INTERVAL_S` while busy; in the quiet
-        loop every :data:`WIND_UPDATE_FT` of descent, at least every
-        :data:`WIND_INTERVAL_S` and at most every :data:`COARSE_RECORD_INTERVAL_S`.
+        The wind at the altitude the load will pass halfway to the next update (JSBSim holds it
+        until then), the air where the load is (JSBSim carries it on with its lapse rates): every
+        :data:`WIND_UPDATE_FT` of descent, at least every :data:`WIND_INTERVAL_S` and at most every
+        :data:`COARSE_RECORD_INTERVAL_S`; every :data:`WIND_INTERVAL_S` with ``fixed_step``.
         """
         read = self.read
         interval = WIND_INTERVAL_S
-        if quiet:
+        if not self.fixed_step:
             interval = min(COARSE_RECORD_INTERVAL_S, max(WIND_INTERVAL_S, WIND_UPDATE_FT / max(abs(read.v_down()), 1.0)))
-        altitude = read.altitude()
+        halfway = read.altitude() - 0.5 * interval * read.v_down()
         if self.wind is not None:
-            north, east = self.wind(altitude - 0.5 * interval * read.v_down())
+            north, east = self.wind(halfway)
             self.write.wind_north(north)
             self.write.wind_east(east)
         if self.air is not None:
             # JSBSim carries the air on with its own lapse rates from where it is set: at the load.
-            write_air(self.fdm, *self.air(altitude))
+            write_air(self.fdm, *self.air(read.altitude()))
         self.next_wind_s = now + interval
 
     # The canopies' events.

@@ -115,6 +115,72 @@ def write_rows(path, columns, rows, digits=6):
     return writer.path
 
 
+def _quoted(text):
+    """``text`` as a CSV cell: quoted, as the csv module's minimal quoting does, when it holds , " or a line break."""
+    if any(mark in text for mark in ',"\r\n'):
+        return '"' + text.replace('"', '""') + '"'
+    return text
+
+
+def _column_cells(values, digits):
+    """A whole column's CSV cells (as :func:`_cell` makes them, at NumPy's pace for a float column)."""
+    array = np.asarray(values)
+    if array.dtype.kind == "f":
+        cells = list(map(f"%.{digits}g".__mod__, array.tolist()))
+        for index in np.flatnonzero(~np.isfinite(array)).tolist():
+            cells[index] = ""
+        return cells
+    if array.dtype.kind in "US":
+        texts = array.tolist()
+        # A history's text columns repeat a few values: each is quoted once.
+        quoted = {text: _quoted(text) for text in set(texts)}
+        return list(map(quoted.__getitem__, texts))
+    return [_quoted(str(cell)) for cell in (_cell(value, digits) for value in array.tolist())]
+
+
+def write_columns(path, columns, digits=6):
+    """Write a table of columns (a drop's history) as CSV, whole or not at all.
+
+    The cells are those :class:`RowWriter` writes (floats to ``digits``
+    significant digits, NaN, inf and None empty), made a column at a time; the
+    text goes to a temporary file beside ``path``, then renamed, so that a kill
+    or a full disk never leaves half a table under the name.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file.
+    columns : dict of str to array_like
+        The columns, in order, all of one length.
+    digits : int
+        Significant digits of the floats.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    InputError
+        If the file cannot be written.
+    """
+    path = Path(path)
+    cells = [_column_cells(values, digits) for values in columns.values()]
+    lines = [",".join(map(_quoted, columns)), *map(",".join, zip(*cells))]
+    temporary = path.with_name(f".{path.name}.tmp")
+    try:
+        # The csv module's line ends, as the rows written by RowWriter have them.
+        with open(temporary, "w", newline="") as handle:
+            handle.write("\r\n".join(lines) + "\r\n")
+        os.replace(temporary, path)
+    except OSError as error:
+        with contextlib.suppress(OSError):
+            temporary.unlink()
+        raise cannot_write(path, error) from None
+    return path
+
+
 #: The files of a drop's folder, and of a Monte Carlo run's (run.json, then its samples in CSV or Parquet):
 #: both write a summary.json, so that one folder never holds both.
 DROP_FILES = ("history.csv", "drop.png")
@@ -299,15 +365,7 @@ def write_outputs(result, directory, plot=True):
     """
     directory = prepare_output(directory)
     paths = {"history": directory / "history.csv", "summary": directory / "summary.json"}
-    try:
-        with open(paths["history"], "w", newline="") as handle:
-            writer = csv.writer(handle)
-            columns = list(result.history)
-            writer.writerow(columns)
-            for row in zip(*(result.history[c] for c in columns)):
-                writer.writerow([_cell(v, 9) for v in row])
-    except OSError as error:
-        raise cannot_write(paths["history"], error) from None
+    write_columns(paths["history"], result.history, digits=9)
     write_json(paths["summary"], result.summary.to_dict())
     if plot and len(result.history["time_s"]):
         paths["plot"] = save_figure(plot_drop(result), directory / "drop.png", dpi=110)

@@ -1,0 +1,128 @@
+"""Step control: how long a step JSBSim may take where nothing changes fast.
+
+A drop is flown at its run script's step (or the finer one an inflation needs,
+:meth:`~jsbchute.coupling.parachute.Parachute.step_wanted`) while a canopy
+deploys or inflates, near the ground, and while a stowed canopy waits for its
+script's event. Elsewhere - the transient after a full inflation, the settled
+descent - the step is fitted to the motion (:func:`fitted_step`):
+
+* a fraction :data:`DRAG_STEP_FRACTION` of the drag's time constant
+  tau = (M_b + m_air) v / (2 D), with D all the drag along the path (canopies and
+  payload). Drag growing as v^2 relaxes a speed error as exp(-t / tau); in the
+  steady descent (D = M g) tau is v / (2 g), 0.3 s at 20 ft/s, and just after an
+  opening it is short (the drag many times the weight), so the step grows from the
+  script's as the system settles. JSBSim's second-order Adams-Bashforth
+  integrator is stable for steps up to tau and errs by some (dt / tau)^3 / 2 of a
+  step's change of speed;
+* at most :data:`MAX_ANGLE_PER_STEP_RAD` of rotation per step at the body's
+  present rate (a payload swinging or tumbling is integrated as finely as its
+  rotation needs, whatever its drag; the cargo boxes, free to turn, spin at
+  about 1 rad/s after an opening);
+* at most :data:`MAX_FITTED_STEP_S`, so that turbulence, whose Dryden filters
+  JSBSim discretises at the step, is still sampled well above the gusts'
+  frequencies (V / L, well below 1 Hz for a descending load).
+
+Ground contact comes at the script's step: the step returns to it
+:data:`GROUND_APPROACH_S` before the ground at the present descent rate
+(:func:`ground_approach_s`).
+"""
+
+import math
+
+DRAG_STEP_FRACTION = 1.0 / 3.0
+MAX_ANGLE_PER_STEP_RAD = 0.1
+MAX_FITTED_STEP_S = 0.1
+#: The script's step again this long [s] before the ground at the present descent rate:
+#: a few fitted steps, so that the last steps before contact are the script's.
+GROUND_APPROACH_S = 0.5
+
+
+def drag_time_constant(speed_fps, drag_lbs, mass_slugs):
+    """The time constant tau = m v / (2 D) of a speed relaxing under drag D ~ v^2 [s].
+
+    Parameters
+    ----------
+    speed_fps : float
+        Air-relative speed v [ft/s].
+    drag_lbs : float
+        All the drag along the path D [lb] (its sign is ignored).
+    mass_slugs : float
+        The mass the drag decelerates m [slug] (the body and the air moving with it).
+
+    Returns
+    -------
+    float
+        tau [s]; inf without drag.
+
+    Examples
+    --------
+    A steady descent at 20 ft/s, the drag equal to the weight: v / (2 g).
+
+    >>> round(drag_time_constant(20.0, 200.0, 200.0 / 32.174), 3)
+    0.311
+    """
+    drag = abs(drag_lbs)
+    return mass_slugs * speed_fps / (2.0 * drag) if drag > 0.0 else math.inf
+
+
+def fitted_step(script_dt, speed_fps, drag_lbs, mass_slugs, body_rate_rad_s):
+    """The step [s] for a stretch of flight with nothing deploying or inflating.
+
+    Parameters
+    ----------
+    script_dt : float
+        The run script's step [s], the shortest returned.
+    speed_fps : float
+        Air-relative speed [ft/s].
+    drag_lbs : float
+        All the drag along the path [lb].
+    mass_slugs : float
+        The body's mass and the air masses moving with it [slug].
+    body_rate_rad_s : float
+        The body's angular rate |omega| [rad/s].
+
+    Returns
+    -------
+    float
+        ``DRAG_STEP_FRACTION`` of :func:`drag_time_constant`, at most
+        ``MAX_ANGLE_PER_STEP_RAD / body_rate_rad_s`` and ``MAX_FITTED_STEP_S``,
+        at least ``script_dt``.
+
+    Examples
+    --------
+    >>> round(fitted_step(1 / 120, 20.0, 200.0, 200.0 / 32.174, 0.0), 3)
+    0.1
+    >>> round(fitted_step(1 / 120, 80.0, 3000.0, 200.0 / 32.174, 0.0), 4)
+    0.0276
+    >>> round(fitted_step(1 / 120, 20.0, 200.0, 200.0 / 32.174, 4.0), 3)
+    0.025
+    """
+    step = min(MAX_FITTED_STEP_S, DRAG_STEP_FRACTION * drag_time_constant(speed_fps, drag_lbs, mass_slugs))
+    if body_rate_rad_s > 0.0:
+        step = min(step, MAX_ANGLE_PER_STEP_RAD / body_rate_rad_s)
+    return max(script_dt, step)
+
+
+def ground_approach_s(height_ft, descent_rate_fps):
+    """How long [s] until the load is :data:`GROUND_APPROACH_S` from the ground at its descent rate.
+
+    Parameters
+    ----------
+    height_ft : float
+        Height above the ground [ft].
+    descent_rate_fps : float
+        Downward speed [ft/s].
+
+    Returns
+    -------
+    float
+        0 within the approach (the script's step is due), inf when not descending.
+
+    Examples
+    --------
+    >>> ground_approach_s(100.0, 20.0), ground_approach_s(5.0, 20.0), ground_approach_s(100.0, 0.0)
+    (4.5, 0.0, inf)
+    """
+    if descent_rate_fps <= 0.0:
+        return math.inf
+    return max(0.0, height_ft / descent_rate_fps - GROUND_APPROACH_S)
