@@ -69,3 +69,38 @@ def test_a_drop_kept_for_its_summary_has_every_steps_peaks(script):
         assert ours["peak_time_s"] == pytest.approx(reference["peak_time_s"], abs=1e-9)
     assert summary.peak_force_lbs == pytest.approx(recorded.peak_force_lbs, rel=SUMMARY_PEAK)
     assert abs(summary.landing_time_s - recorded.landing_time_s) < SUMMARY_LANDING_TIME_S
+
+
+#: In turbulence the default step flies another realisation of JSBSim's Dryden turbulence than the fixed
+#: step does (its filters are stepped at the longer step in the descent), so single drops differ; their
+#: dispersion must not. Over this many samples of the G-12/A-22 example's Monte Carlo inputs, the means of
+#: the time of fall and of the impact point agree within this many standard errors of their difference,
+#: and the standard deviations within this ratio (measured on 150 samples: means within 0.7 standard
+#: errors, standard deviations within 4 %).
+TURBULENT_SAMPLES = 100
+MEANS_WITHIN_STANDARD_ERRORS = 3.0
+SPREAD_RATIO = 1.25
+
+
+def test_in_turbulence_the_default_step_disperses_as_the_fixed_step_does(tmp_path):
+    import numpy as np
+    from jsbchute.mission.carp import _drop, find_carp, sample_inputs
+    from jsbchute.mission.scenario import load_scenario
+
+    scenario = load_scenario(jsbsim_root() / "examples" / "g12-a22-carp.toml")
+    carp = find_carp(scenario)
+    flown = {True: [], False: []}
+    for index in range(TURBULENT_SAMPLES):
+        inputs, turbulence_seed = sample_inputs(scenario, 7, index)
+        for fixed_step, drops in flown.items():
+            summary = _drop(scenario, carp["release_latitude_deg"], carp["release_longitude_deg"], tmp_path / "drop",
+                            inputs, seed=turbulence_seed, fixed_step=fixed_step, every_step=False).summary
+            drops.append((summary.landing_time_s, summary.landing_north_ft, summary.landing_east_ft))
+    fixed, default = np.array(flown[True]), np.array(flown[False])
+    standard_error = np.sqrt((fixed.var(0, ddof=1) + default.var(0, ddof=1)) / TURBULENT_SAMPLES)
+    for k, name in enumerate(("time of fall [s]", "impact north [ft]", "impact east [ft]")):
+        difference = default[:, k].mean() - fixed[:, k].mean()
+        assert abs(difference) < MEANS_WITHIN_STANDARD_ERRORS * standard_error[k], (
+            f"{name}: the means differ by {difference:.2f}, {abs(difference) / standard_error[k]:.1f} standard errors")
+        ratio = default[:, k].std(ddof=1) / fixed[:, k].std(ddof=1)
+        assert 1 / SPREAD_RATIO < ratio < SPREAD_RATIO, f"{name}: the standard deviations differ by a ratio {ratio:.2f}"

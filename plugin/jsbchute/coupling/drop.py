@@ -116,7 +116,7 @@ from .reactions import (
     TOTAL_AIR_MASS,
 )
 from .scripts import drop_script, jsbsim_root, release_initialization, script_root
-from .steps import fitted_step, ground_approach_s
+from .steps import MAX_FITTED_STEP_S, STEP_REVIEW_STEPS, fitted_step, ground_approach_s
 
 #: Columns of a drop's time history.
 HISTORY_COLUMNS = (
@@ -911,7 +911,9 @@ class _Simulation:
             if now >= self.next_step_s - 1e-9:
                 self._set_step(self._fitted_step())
                 read = self.read
-                self.next_step_s = (now + ground_approach_s(read.height(), read.v_down())
+                # Chosen again at the ground approach, and after a few steps while the step is still growing.
+                self.next_step_s = (now + min(ground_approach_s(read.height(), read.v_down()),
+                                              STEP_REVIEW_STEPS * self.dt if self.dt < MAX_FITTED_STEP_S else math.inf)
                                     if self.dt > self.script_dt else math.inf)
             if winds and now >= self.next_wind_s - 1e-9:
                 self._write_wind(now)

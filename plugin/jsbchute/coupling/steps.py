@@ -32,6 +32,9 @@ import math
 DRAG_STEP_FRACTION = 1.0 / 3.0
 MAX_ANGLE_PER_STEP_RAD = 0.1
 MAX_FITTED_STEP_S = 0.1
+#: A fitted step below MAX_FITTED_STEP_S is chosen again after this many steps (the transient decays, the
+#: step grows).
+STEP_REVIEW_STEPS = 10
 #: The script's step again this long [s] before the ground at the present descent rate:
 #: a few fitted steps, so that the last steps before contact are the script's.
 GROUND_APPROACH_S = 0.5
