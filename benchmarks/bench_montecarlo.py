@@ -6,7 +6,9 @@ samples run as a plain loop over the chunks without Dask, on a Dask cluster of
 one worker, and on one of a worker per core, in an order that rotates from round
 to round (the machine is shared: its speed drifts). Each cluster is started
 before its run's clock starts and closed after it stops, so that no idle
-cluster shares the machine with another run; start-up is reported apart. Printed:
+cluster shares the machine with another run; start-up is reported apart. A run
+finds the CARP before its samples: the CARP is timed alone in each round and its
+time taken off each run's, so that the time per sample is the samples'. Printed:
 the median over rounds of the time per sample, the parallel efficiency
 T(1 worker) / (n T(n workers)) and the Dask layer's overhead T(1 worker) /
 T(loop) - 1, both from the medians; and whether every run gave the same rows.
@@ -28,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import pyarrow as pa
 from dask.distributed import LocalCluster
-from jsbchute.mission.carp import SAMPLE_COLUMNS
+from jsbchute.mission.carp import SAMPLE_COLUMNS, find_carp
 from jsbchute.mission.montecarlo import CHUNK_SAMPLES, FORMATS, finished_samples, run_montecarlo, sample_store
 from jsbchute.mission.scenario import load_scenario
 
@@ -90,10 +92,14 @@ def main():
     modes = ["loop", "dask, 1 worker", f"dask, {cores} workers"]
     per_sample = {mode: [] for mode in modes}
     startups = []
+    carp_times = []
     identical = True
     with tempfile.TemporaryDirectory() as scratch:
         for round_number in range(args.rounds):
             order = modes[round_number % len(modes):] + modes[:round_number % len(modes)]
+            began = time.perf_counter()
+            find_carp(scenario)
+            carp_times.append(time.perf_counter() - began)
             results = {}
             for mode in order:
                 output = Path(scratch) / f"{round_number}-{mode.replace(' ', '').replace(',', '')}"
@@ -109,7 +115,7 @@ def main():
                     began = time.perf_counter()
                     # Seed per round: every round flies new samples, every mode the same ones.
                     run_montecarlo(scenario, per_round, round_number, output, progress=False, **options)
-                    per_sample[mode].append((time.perf_counter() - began) / per_round)
+                    per_sample[mode].append((time.perf_counter() - began - carp_times[-1]) / per_round)
                 finally:
                     if cluster is not None:
                         cluster.close()
@@ -117,7 +123,8 @@ def main():
             identical &= all(r == results["loop"] for r in results.values())
     startup = statistics.median(startups)
     medians = {mode: statistics.median(values) for mode, values in per_sample.items()}
-    print(f"{args.rounds} rounds of {per_round} samples; cluster start-up {startup:.1f} s (median, not counted)")
+    print(f"{args.rounds} rounds of {per_round} samples; cluster start-up {startup:.1f} s, the CARP "
+          f"{1e3 * statistics.median(carp_times):.0f} ms (medians, not counted)")
     for mode, value in medians.items():
         spread = ", ".join(f"{1e3 * v:.0f}" for v in per_sample[mode])
         print(f"  {mode:<18} median {1e3 * value:6.1f} ms per sample (rounds: {spread} ms)")

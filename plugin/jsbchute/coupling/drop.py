@@ -697,8 +697,10 @@ class _Simulation:
         self.acceleration = math.inf
         self.next_record_s = read.time()
         self.next_wind_s = read.time()
-        #: When the quiet loop chooses its step again (at each row, and where the ground approach begins).
+        #: When the quiet loop chooses its step again (at each row, and where the ground approach begins),
+        #: and the step it chose [s].
         self.next_step_s = read.time()
+        self.fitted_dt = self.script_dt
         #: The history's ``canopies`` text, and the canopies' states and stages it was made for.
         self.label_key = None
         self.label = ""
@@ -897,6 +899,8 @@ class _Simulation:
         winds = self.wind is not None or self.air is not None
         legacy_distance = self.write_legacy_distance is not None and not self.deployed
         run, on_ground, time = self.fdm.run, self.read.on_ground, self.read.time
+        # The step is chosen as the loop begins (a busy loop may have left an inflation's).
+        self.next_step_s = time()
         while True:
             now = time()
             if now >= disreef - 1e-9:
@@ -909,19 +913,20 @@ class _Simulation:
                 self.write.other_along_path(self._other_along_path())
                 self.next_step_s = now
             if now >= self.next_step_s - 1e-9:
-                self._set_step(self._fitted_step())
+                self.fitted_dt = fitted = self._fitted_step()
                 read = self.read
                 # Chosen again at the ground approach, and after a few steps while the step is still growing.
                 self.next_step_s = (now + min(ground_approach_s(read.height(), read.v_down()),
-                                              STEP_REVIEW_STEPS * self.dt if self.dt < MAX_FITTED_STEP_S else math.inf)
-                                    if self.dt > self.script_dt else math.inf)
+                                              STEP_REVIEW_STEPS * fitted if fitted < MAX_FITTED_STEP_S else math.inf)
+                                    if fitted > self.script_dt else math.inf)
             if winds and now >= self.next_wind_s - 1e-9:
                 self._write_wind(now)
             end = min(self.next_record_s, self.next_wind_s if winds else math.inf, disreef, self.next_step_s)
-            steps = max(1, math.ceil((end - now) / self.dt - 1e-9))
-            if end == disreef:
-                # The chunk's steps end on the cutters' time.
-                self._set_step((disreef - now) / steps)
+            steps = max(1, math.ceil((end - now) / self.fitted_dt - 1e-9))
+            # Fitted steps end the chunk on its end (a row, a wind update, the cutters' time), at most as long as
+            # fitted; the script's step stays the script's, but for the cutters' time.
+            self._set_step((end - now) / steps if self.fitted_dt > self.script_dt or end == disreef
+                           else self.fitted_dt)
             for _ in range(steps):
                 if on_ground() >= 0.5:
                     return self._landed()

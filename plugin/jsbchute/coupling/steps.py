@@ -20,7 +20,14 @@ descent - the step is fitted to the motion (:func:`fitted_step`):
   about 1 rad/s after an opening);
 * at most :data:`MAX_FITTED_STEP_S`, so that turbulence, whose Dryden filters
   JSBSim discretises at the step, is still sampled well above the gusts'
-  frequencies (V / L, well below 1 Hz for a descending load).
+  frequencies (V / L, below 0.2 Hz for a load descending at 30 ft/s, 150 ft or more
+  above the ground). In turbulence the fitted step flies another realisation of
+  the turbulence than the script's step does, with the same dispersion
+  (tests/acceptance/test_step_control.py).
+
+Within these bounds a stretch of steps is shortened to end exactly on its next
+event (a history row, a wind update, a reefing cutter), so that the wind and the
+timers change where they would at any step.
 
 Ground contact comes at the script's step: the step returns to it
 :data:`GROUND_APPROACH_S` before the ground at the present descent rate
@@ -30,8 +37,8 @@ Ground contact comes at the script's step: the step returns to it
 import math
 
 DRAG_STEP_FRACTION = 1.0 / 3.0
-MAX_ANGLE_PER_STEP_RAD = 0.1
-MAX_FITTED_STEP_S = 0.1
+MAX_ANGLE_PER_STEP_RAD = 0.2
+MAX_FITTED_STEP_S = 0.2
 #: A fitted step below MAX_FITTED_STEP_S is chosen again after this many steps (the transient decays, the
 #: step grows).
 STEP_REVIEW_STEPS = 10
@@ -94,11 +101,11 @@ def fitted_step(script_dt, speed_fps, drag_lbs, mass_slugs, body_rate_rad_s):
     Examples
     --------
     >>> round(fitted_step(1 / 120, 20.0, 200.0, 200.0 / 32.174, 0.0), 3)
-    0.1
+    0.104
     >>> round(fitted_step(1 / 120, 80.0, 3000.0, 200.0 / 32.174, 0.0), 4)
     0.0276
     >>> round(fitted_step(1 / 120, 20.0, 200.0, 200.0 / 32.174, 4.0), 3)
-    0.025
+    0.05
     """
     step = min(MAX_FITTED_STEP_S, DRAG_STEP_FRACTION * drag_time_constant(speed_fps, drag_lbs, mass_slugs))
     if body_rate_rad_s > 0.0:
