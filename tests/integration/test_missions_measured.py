@@ -27,7 +27,7 @@ BASE = {"drop_zone": {"latitude_deg": 35.0, "longitude_deg": -79.0, "elevation_f
         "load": {"model": "g12-a22"}, "deployment": {"static_line_ft": 15.0}}
 
 #: JSBSim's density against the sounding's at every history row: the issue asks for 1 %; measured
-#: 2.4e-4 with the air written every 25 ft of descent, JSBSim's own lapse rates carrying it in between
+#: 1.7e-4 with the air written every 25 ft of descent, JSBSim's own lapse rates carrying it in between
 #: (4e-5 of it the two gas constants, JSBSim's 1716.56 and ours 1716.49 ft lbf / (slug R)).
 DENSITY_REQUIRED = 0.01
 DENSITY_MEASURED = 3e-4
