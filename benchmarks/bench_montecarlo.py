@@ -35,6 +35,9 @@ from jsbchute.mission.montecarlo import CHUNK_SAMPLES, FORMATS, finished_samples
 from jsbchute.mission.scenario import load_scenario
 
 SCENARIO = Path(__file__).resolve().parents[1] / "examples" / "g12-a22-carp.toml"
+#: Issue 11's targets: a sample on one Dask worker, and the parallel efficiency on a worker per core.
+TARGET_SAMPLE_S = 0.015
+TARGET_EFFICIENCY = 0.8
 
 
 def made_up_rows(count, seed=0):
@@ -129,7 +132,8 @@ def main():
         spread = ", ".join(f"{1e3 * v:.0f}" for v in per_sample[mode])
         print(f"  {mode:<18} median {1e3 * value:6.1f} ms per sample (rounds: {spread} ms)")
     one, many = medians["dask, 1 worker"], medians[f"dask, {cores} workers"]
-    print(f"parallel efficiency on {cores} workers: {one / (cores * many):.0%}")
+    print(f"one worker: {1e3 * one:.1f} ms per sample (target at most {1e3 * TARGET_SAMPLE_S:.0f} ms)")
+    print(f"parallel efficiency on {cores} workers: {one / (cores * many):.0%} (target at least {TARGET_EFFICIENCY:.0%})")
     print(f"Dask overhead against the plain loop: {one / medians['loop'] - 1:+.1%}")
     print(f"rows identical across the three modes in every round: {identical}")
 
