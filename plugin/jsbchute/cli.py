@@ -43,7 +43,6 @@ from .physics.canopy import (
     LINE_LENGTH_LIMIT,
 )
 from .physics.porosity import POROSITY_TABLES
-from .studies.sweeps import velocity_range
 from .units import to_default_unit
 
 #: Where a drop's outputs go when no --output is given: a folder named after it.
@@ -319,6 +318,8 @@ def _velocities(text):
         start, stop, step = (float(part) for part in text.split(":"))
     except ValueError:
         raise InputError(f"--velocities = {text!r}: give START:STOP:STEP in ft/s, e.g. 150:500:10") from None
+    from .studies.sweeps import velocity_range
+
     return velocity_range(start, stop, step)
 
 

@@ -19,7 +19,6 @@ from pathlib import Path
 from .errors import DropError, InputError
 from .opening import get_model, solve_opening
 from .opening.baselines import RAMP_TIME_LIMIT
-from .output.kml import write_kml
 from .output.plots import (
     plot_altitude_study,
     plot_dispersion,
@@ -43,7 +42,6 @@ from .output.text import opening_record
 from .paper import FIGURES, TEST_WEIGHTS_LB
 from .physics.canopy import HEMISPHERE_DIAMETER_RATIO, Canopy
 from .physics.porosity import porosity_table
-from .studies import sweeps, validation
 
 #: The altitude of the sensitivity study's figures [ft].
 SENSITIVITY_FIGURE_ALTITUDE_FT = 13000.0
@@ -166,6 +164,8 @@ def tables(solver="closed"):
     jsbchute.studies.validation.TableComparison
         The rows, this project's filling times [s] and forces [lb], and the differences [%].
     """
+    from .studies import validation
+
     return validation.compare_calculated_tables(solver)
 
 
@@ -299,6 +299,8 @@ def validate(output):
         (dict: ``drops``, ``statistics`` (CSV), ``figures`` (list), ``report``).
     """
     directory = prepare_output(output)
+    from .studies import validation
+
     scored = validation.validate()
     statistics = scored.statistics()
     columns, rows = scored.drop_table()
@@ -323,7 +325,7 @@ def _progress(total, description, enabled):
     return tqdm(total=total, desc=description, unit="case", leave=False, disable=not enabled)
 
 
-def altitude_study(output, weights=TEST_WEIGHTS_LB, altitudes=sweeps.DEFAULT_ALTITUDES_FT, velocities=None,
+def altitude_study(output, weights=TEST_WEIGHTS_LB, altitudes=None, velocities=None,
                    trajectory=False, progress=True):
     """``jsbchute altitude-study``: force and filling time against snatch velocity by altitude (Figs 9-11).
 
@@ -333,8 +335,8 @@ def altitude_study(output, weights=TEST_WEIGHTS_LB, altitudes=sweeps.DEFAULT_ALT
         The folder written; the CSV takes each row as it is finished.
     weights : sequence of int
         Test weights [lb]: 200, 440, 820.
-    altitudes : sequence of float
-        Altitudes [ft].
+    altitudes : sequence of float, optional
+        Altitudes [ft]; default :data:`~jsbchute.studies.sweeps.DEFAULT_ALTITUDES_FT`.
     velocities : array_like, optional
         Snatch velocities (with ``trajectory``, release airspeeds) [ft/s], 10 to
         800, at most 2,000 of them; default 150 to 500 by 10 (by 25 with ``trajectory``).
@@ -349,8 +351,10 @@ def altitude_study(output, weights=TEST_WEIGHTS_LB, altitudes=sweeps.DEFAULT_ALT
         The points ((weight [lb], altitude [ft]) -> velocities [ft/s], forces
         [lb], filling times [s]) and the paths written (dict: ``csv``, ``plot``).
     """
+    from .studies import sweeps
+
     weights = sweeps.check_weights(weights)
-    altitudes = sweeps.check_altitudes(altitudes)
+    altitudes = sweeps.check_altitudes(sweeps.DEFAULT_ALTITUDES_FT if altitudes is None else altitudes)
     velocities = (sweeps.velocity_range(150.0, 500.0, 25.0 if trajectory else 10.0) if velocities is None
                   else sweeps.check_velocities(velocities))
     directory = prepare_output(output)
@@ -383,6 +387,8 @@ def sensitivity(output, velocities=None, progress=True):
         :func:`~jsbchute.studies.sweeps.sensitivity_changes`) and the paths
         written (dict: ``csv``, ``changes``, ``figures`` (list), ``report``).
     """
+    from .studies import sweeps
+
     velocities = (sweeps.velocity_range(200.0, 450.0, 10.0) if velocities is None
                   else sweeps.check_velocities(velocities))
     directory = prepare_output(output)
@@ -422,6 +428,8 @@ def compare(output, ramp_time_s=1.0):
     """
     RAMP_TIME_LIMIT.check_number("ramp_time_s", ramp_time_s)  # before any file is written
     directory = prepare_output(output)
+    from .studies import sweeps
+
     with RowWriter(directory / "compare.csv", sweeps.COMPARE_COLUMNS) as writer:
         drops, forces = sweeps.compare_methods(writer, ramp_time_s)
     statistics = sweeps.method_statistics(drops, forces)
@@ -527,6 +535,8 @@ def montecarlo(scenario, samples, output, seed=0, scheduler=None, resume=False, 
             if result["ok"] >= MIN_IMPACTS:
                 figure = plot_dispersion(impacts, result, outlines, f"{name}: {result['ok']} drops", outline, shifts)
                 paths["plot"] = save_figure(figure, directory / "dispersion.png")
+            from .output.kml import write_kml
+
             paths["kml"] = write_kml(
                 directory / "impacts.kml", name, target, release, impacts, outline_positions(outlines, *target),
                 None if outline is None else outline_positions({"zone": outline}, *target)["zone"],

@@ -87,11 +87,13 @@ def test_no_layer_imports_a_layer_above_it():
 
 
 def test_the_cli_starts_without_the_mission_layer_arrow_or_dask():
-    """A drop or an opening pays for no Monte Carlo machinery at start-up (measured: 130 ms more when it did)."""
+    """A drop or an opening pays for no Monte Carlo machinery at start-up (measured: 130 ms more when it did),
+    nor for the studies or the KML writer (5 ms)."""
     import subprocess
     import sys
 
     code = ("import sys, jsbchute.cli, jsbchute.commands; "
-            "print(sorted(m for m in ('jsbchute.mission.montecarlo', 'pyarrow', 'dask', 'distributed') if m in sys.modules))")
+            "print(sorted(m for m in ('jsbchute.mission.montecarlo', 'pyarrow', 'dask', 'distributed',"
+            " 'jsbchute.studies.sweeps', 'jsbchute.studies.validation', 'jsbchute.output.kml') if m in sys.modules))")
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert loaded == "[]", f"imported at start-up: {loaded}"
