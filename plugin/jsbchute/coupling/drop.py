@@ -21,7 +21,8 @@ acceleration is within :data:`SETTLED_ACCELERATION_G` of none), ``descending``,
 inflates and until the system settles, every step is prepared and recorded in
 Python, at the script's step or the finer one an inflation needs; otherwise
 JSBSim is stepped with only the ground and the watched commands checked between
-steps, a history row every :data:`COARSE_RECORD_INTERVAL_S`. Once nothing is left to
+steps, a history row every :data:`COARSE_RECORD_INTERVAL_S` (every
+:data:`DESCENT_RECORD_INTERVAL_S` with nothing left to deploy). Once nothing is left to
 deploy, the transient after each full inflation and the settled descent are flown
 at a step fitted to the motion (:mod:`jsbchute.coupling.steps`; ``fixed_step`` keeps
 the script's).
@@ -127,6 +128,9 @@ HISTORY_COLUMNS = (
 #: History rows are kept at every step while a canopy deploys or inflates and until
 #: the system settles, and every this many seconds otherwise.
 COARSE_RECORD_INTERVAL_S = 0.5
+#: A row every this many seconds in a descent with nothing left to deploy or disreef, where the
+#: trajectory is smooth (a row per 20 to 40 ft of fall).
+DESCENT_RECORD_INTERVAL_S = 1.0
 #: A wind profile (and a measured air) is written to JSBSim every WIND_UPDATE_FT of descent (at
 #: least every WIND_INTERVAL_S, at most every COARSE_RECORD_INTERVAL_S; every WIND_INTERVAL_S
 #: with ``fixed_step``), each time for the altitude halfway to the next: the wind held over an
@@ -885,7 +889,8 @@ class _Simulation:
 
         Between steps only the ground and the watched commands (a stowed canopy's
         deploy-cmd, any unreleased canopy's release-cmd) are checked; in between chunks
-        of steps, a history row every :data:`COARSE_RECORD_INTERVAL_S` (with the
+        of steps, a history row every :data:`COARSE_RECORD_INTERVAL_S`, or :data:`DESCENT_RECORD_INTERVAL_S`
+        with nothing left to deploy or disreef (with the
         step and the along-path forces a_t counts), and the wind profile and the
         measured air every :data:`WIND_UPDATE_FT` of descent.
 
@@ -898,6 +903,8 @@ class _Simulation:
         disreef = self._next_disreef()
         winds = self.wind is not None or self.air is not None
         legacy_distance = self.write_legacy_distance is not None and not self.deployed
+        settled = disreef == math.inf and not any(p.state == STOWED for p in self.parachutes)
+        record_interval = DESCENT_RECORD_INTERVAL_S if settled else COARSE_RECORD_INTERVAL_S
         run, on_ground, time = self.fdm.run, self.read.on_ground, self.read.time
         # The step is chosen as the loop begins (a busy loop may have left an inflation's).
         self.next_step_s = time()
@@ -907,7 +914,7 @@ class _Simulation:
                 return None
             if now >= self.next_record_s - 1e-9:
                 self._record()
-                self.next_record_s = now + COARSE_RECORD_INTERVAL_S
+                self.next_record_s = now + record_interval
                 if now > self.max_time_s:
                     return Status.TIME_LIMIT
                 self.write.other_along_path(self._other_along_path())
