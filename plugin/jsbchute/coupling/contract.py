@@ -194,21 +194,43 @@ def find_canopies(fdm, source, said=""):
         raise DropError(f"{source}: the model has no parachute; include a canopy system (systems/parachute-flat28.xml, "
                         f"or one declaring {SYSTEMS}/NAME/diameter-ft and the rest of the contract) and the external "
                         "reactions of systems/parachute-reactions.xml")
-    if len(canopies) > SLOTS:
+    slots = reaction_slots(manager)
+    if slots and len(canopies) > slots:
+        fix = (f"include systems/parachute-reactions.xml, which flies {SLOTS}" if slots < SLOTS
+               else f"a model flies at most {SLOTS}")
         raise DropError(f"{source}: the model carries {len(canopies)} canopies ({', '.join(c.name for c in canopies)}); "
-                        f"systems/parachute-reactions.xml flies at most {SLOTS}")
+                        f"its reactions file flies {slots}: {fix}")
     for canopy in canopies:
         required = [*FIGURES.values(), DEPLOY]
         missing = [canopy.property(leaf) for leaf in required if not manager.hasNode(canopy.property(leaf))]
         if missing:
             raise DropError(f"{source}: canopy {canopy.name} lacks the propert{'y' if len(missing) == 1 else 'ies'} "
                             f"{', '.join(missing)}; declare them in its system (the README's Parachute systems lists them)")
-    reactions = [f"{force}/{MAGNITUDE}" for force in FORCES] + [f"{SLOT.format(k)}/inflating" for k in (1, SLOTS)]
+    reactions = [f"{force}/{MAGNITUDE}" for force in FORCES] + [f"{SLOT.format(1)}/inflating"]
     missing = [name for name in reactions if not manager.hasNode(name)]
     if missing:
         raise DropError(f"{source}: the model lacks the parachutes' external reactions ({', '.join(missing)}); "
                         "include the present systems/parachute-reactions.xml")
     return canopies
+
+
+def reaction_slots(manager):
+    """How many canopy slots the model's reactions file declares (``parachutes/slot-1/`` on).
+
+    Parameters
+    ----------
+    manager : jsbsim.FGPropertyManager
+        A loaded model's property manager.
+
+    Returns
+    -------
+    int
+        0 without the reactions.
+    """
+    count = 0
+    while manager.hasNode(f"{SLOT.format(count + 1)}/inflating"):
+        count += 1
+    return count
 
 
 def read_figures(fdm, canopy):
