@@ -1,14 +1,23 @@
 """JSBSim's own evaluation of an inflation schedule (the reactions file's slot) is the package's.
 
 A slot's constants are written as a drop writes them at an opening; JSBSim's
-values of T, the drag area, the air mass and its rate after each step are compared
-with :meth:`jsbchute.opening.schedule.InflationSchedule.evaluate` at the same
-time and density.
+values of the area fraction, the drag area, the air mass and its rate after each
+step are compared with :meth:`jsbchute.opening.schedule.InflationSchedule.evaluate`
+at the same time and density. Open or released, a slot holds what the drop wrote.
 """
 
 import jsbsim
 import pytest
-from jsbchute.coupling.reactions import SLOT
+from jsbchute.coupling.reactions import (
+    AREA_FRACTION,
+    SLOT,
+    SLOT_CONSTANTS,
+    SLOT_OUTPUTS,
+    SLOTS,
+    TOTAL_AIR_MASS,
+    TOTAL_AIR_MASS_RATE,
+    TOTAL_DRAG_AREA,
+)
 from jsbchute.coupling.scripts import jsbsim_root
 from jsbchute.opening.schedule import InflationSchedule
 
@@ -25,14 +34,19 @@ SCHEDULES = {
 }
 
 
-@pytest.mark.parametrize("name", SCHEDULES)
-def test_jsbsim_evaluates_the_packages_schedule(name):
-    schedule = SCHEDULES[name]
-    count = 2 if "cluster" in name else 1
+def _model():
     fdm = jsbsim.FGFDMExec(str(jsbsim_root()))
     fdm.set_debug_level(0)
     fdm.load_script(str(jsbsim_root() / "scripts" / "flat28-200lb-6000ft.xml"))
     fdm.run_ic()
+    return fdm
+
+
+@pytest.mark.parametrize("name", SCHEDULES)
+def test_jsbsim_evaluates_the_packages_schedule(name):
+    schedule = SCHEDULES[name]
+    count = 2 if "cluster" in name else 1
+    fdm = _model()
     slot, start = SLOT.format(2), 0.05
     constants = {"start-time-sec": start, "filling-time-sec": schedule.filling_time_s,
                  "area-exponent": schedule.area_exponent, "start-area-fraction": schedule.start_area_fraction,
@@ -47,7 +61,8 @@ def test_jsbsim_evaluates_the_packages_schedule(name):
         fdm.run()
         time, density = fdm["simulation/sim-time-sec"], fdm["atmosphere/rho-slugs_ft3"]
         T = (time - start) / schedule.filling_time_s
-        _, drag_area, air_mass, rate = schedule.evaluate(T, density)
+        area_fraction, drag_area, air_mass, rate = schedule.evaluate(T, density)
+        assert fdm[f"{slot}/{AREA_FRACTION}"] == pytest.approx(float(area_fraction), rel=SAME_FORMULA_TOLERANCE)
         assert fdm[f"{slot}/drag-area-ft2"] == pytest.approx(float(drag_area), rel=SAME_FORMULA_TOLERANCE)
         assert fdm[f"{slot}/air-mass-slugs"] == pytest.approx(count * float(air_mass), rel=SAME_FORMULA_TOLERANCE)
         assert fdm[f"{slot}/air-mass-rate-slugs_sec"] == pytest.approx(count * float(rate), rel=SAME_FORMULA_TOLERANCE,
@@ -56,3 +71,31 @@ def test_jsbsim_evaluates_the_packages_schedule(name):
     assert compared > 10
     # The sums the forces apply count the slot.
     assert fdm["parachutes/drag-area-ft2"] == pytest.approx(fdm[f"{slot}/drag-area-ft2"], rel=1e-15)
+
+
+def test_an_open_or_released_slot_holds_what_the_drop_wrote():
+    """As :meth:`jsbchute.coupling.parachute.Parachute.hold` and ``release`` write them, in two slots at once."""
+    fdm = _model()
+    held = {SLOT.format(1): (461.8, 12.5, 0.0), SLOT.format(3): (590.0, 3.25, 0.0)}
+    for slot, outputs in held.items():
+        fdm[f"{slot}/end-drag-area-ft2"] = 2 * outputs[0]
+        fdm[f"{slot}/air-mass-scale-ft3"] = 28.0**3
+        fdm[f"{slot}/inflating"] = 0.0
+        for output, value in zip(SLOT_OUTPUTS, outputs):
+            fdm[f"{slot}/{output}"] = value
+    for _ in range(3):
+        fdm.run()
+        for slot, outputs in held.items():
+            assert [fdm[f"{slot}/{output}"] for output in SLOT_OUTPUTS] == list(outputs)
+        for total, k in ((TOTAL_DRAG_AREA, 0), (TOTAL_AIR_MASS, 1), (TOTAL_AIR_MASS_RATE, 2)):
+            assert fdm[total] == sum(outputs[k] for outputs in held.values())
+    released = SLOT.format(3)
+    for constant, idle in SLOT_CONSTANTS.items():
+        fdm[f"{released}/{constant}"] = idle
+    for output in SLOT_OUTPUTS:
+        fdm[f"{released}/{output}"] = 0.0
+    fdm.run()
+    assert [fdm[f"{released}/{output}"] for output in SLOT_OUTPUTS] == [0.0, 0.0, 0.0]
+    assert fdm[TOTAL_DRAG_AREA] == 461.8 and fdm[TOTAL_AIR_MASS] == 12.5
+    idle = [SLOT.format(k) for k in range(1, SLOTS + 1) if SLOT.format(k) not in held]
+    assert all(fdm[f"{slot}/{output}"] == 0.0 for slot in idle for output in SLOT_OUTPUTS)

@@ -36,6 +36,24 @@ equator) - changes slowly and is written by jsbchute into
 ``parachutes/other-force-along-path-lbs`` (every 0.1 s, and every step while a
 canopy opens).
 
+JSBSim evaluates every function of the file at every step, whatever the slots'
+states, and each property a function reads costs some 35 instructions, each it
+writes some 70; the file is laid out for that:
+
+* each slot's functions are guarded by its ``inflating`` (0 or 1, read as it
+  is): an idle or open slot costs four guards; its area fraction s, read five
+  times while it inflates, is computed once (:data:`AREA_FRACTION`);
+* what jsbchute writes, or what is read more than three times a step, is a function's
+  copy (``copyto``, a declared property); what only these functions and
+  jsbchute's readers use is a function's own, read-only value (``name``: JSBSim
+  evaluates it once a step and returns that value to every read, nothing is
+  written); the total drag area, read once a step, is named inside the drag
+  force, evaluated there and when read (what it sums is held between steps);
+* one element of ``<external_reactions>`` a line: JSBSim's reader trims the
+  white space between elements a character at a time (the functions indented
+  made a seventh of the cost of loading a model), and a declared property
+  without a ``value`` is 0 without a number to read (a regular expression each).
+
 Run ``python -m jsbchute.coupling.reactions > systems/parachute-reactions.xml``
 after changing this module; a test checks that the file is what it writes.
 
@@ -65,6 +83,8 @@ SLOT_CONSTANTS = {
 }
 #: What the functions compute per slot (all N canopies of a cluster).
 SLOT_OUTPUTS = ("drag-area-ft2", "air-mass-slugs", "air-mass-rate-slugs_sec")
+#: A slot's area fraction s while it inflates (0 otherwise), which its air mass and rate read (read-only).
+AREA_FRACTION = "area-fraction"
 TOTAL_DRAG_AREA = "parachutes/drag-area-ft2"
 TOTAL_AIR_MASS = "parachutes/air-mass-slugs"
 TOTAL_AIR_MASS_RATE = "parachutes/air-mass-rate-slugs_sec"
@@ -147,6 +167,7 @@ def _op(tag, *operands):
 
 
 def _function(copyto, expression, after_the_forces=False):
+    """A function writing its value into the declared property ``copyto`` (which jsbchute may write too)."""
     function = ET.Element("function", copyto=copyto)
     if after_the_forces:
         function.set("type", "post")
@@ -154,8 +175,24 @@ def _function(copyto, expression, after_the_forces=False):
     return function
 
 
+def _value(name, expression, after_the_forces=False):
+    """A function whose value is the read-only property ``name``.
+
+    JSBSim ties the property to the function, evaluates it once a step and
+    returns that value to every read: nothing is written (some 80 instructions
+    a step less than a copy), though each read costs some 25 instructions more
+    than a declared property's. For what is read at most three times a step and
+    written by no one.
+    """
+    function = ET.Element("function", name=name)
+    if after_the_forces:
+        function.set("type", "post")
+    function.append(expression)
+    return function
+
+
 def _declare(parent, name, value=0.0):
-    element = ET.SubElement(parent, "property", value=repr(float(value)))
+    element = ET.SubElement(parent, "property", value=repr(float(value))) if value else ET.SubElement(parent, "property")
     element.text = name
 
 
@@ -164,11 +201,13 @@ def _air_velocity(axis):
 
 
 def _slot_functions(k):
-    """The functions of slot k: its drag area, air mass and rate, while its canopy inflates.
+    """The functions of slot k: its area fraction, drag area, air mass and rate, while its canopy inflates.
 
-    T, the growth x = T^n and the area fraction s are written out in each of them
-    rather than computed once into properties of their own: an idle or full
-    slot, as most are at most steps, then costs JSBSim three guards, not six.
+    The area fraction s is computed once, into :data:`AREA_FRACTION`, for the
+    air mass and its rate; T and the growth x = T^n are written out where they
+    are needed (the area fraction, the drag area and the rate): a function of
+    their own each would cost every idle or open slot a guard more at every
+    step, more than they would save while a canopy inflates.
     """
     slot = SLOT.format(k)
 
@@ -185,8 +224,7 @@ def _slot_functions(k):
         return _op("pow", T(), c("area-exponent"))
 
     def s():
-        return _op("sum", c("start-area-fraction"),
-                   _op("product", _op("difference", c("end-area-fraction"), c("start-area-fraction")), growth()))
+        return c(AREA_FRACTION)
 
     def bulge():
         return _op("difference", 1.058, _op("quotient", _op("pow", _op("difference", s(), 1.31), 2.0), 1.62))
@@ -194,27 +232,36 @@ def _slot_functions(k):
     mass_shape = _op("sum", _op("product", INCLUDED, _op("max", bulge(), 0.0)),
                      _op("product", APPARENT, _op("pow", s(), 1.5)))
     slope = _op("sum", _op("ifthen", _op("gt", bulge(), 0.0),
-                           _op("product", INCLUDED, -2.0 / 1.62, _op("difference", s(), 1.31)), 0.0),
+                           _op("product", INCLUDED * (-2.0 / 1.62), _op("difference", s(), 1.31)), 0.0),
                 _op("product", APPARENT * 1.5, _op("pow", s(), 0.5)))
     growth_rate = _op("product", c("area-exponent"), _op("pow", T(), _op("difference", c("area-exponent"), 1.0)))
     has_mass = _op("nq", c("air-mass-scale-ft3"), 0.0)
-    inflating = _op("nq", c("inflating"), 0.0)
 
-    def while_inflating(name, expression):
+    def while_inflating(name, expression, otherwise=None):
         # Not inflating, an output keeps what jsbchute wrote: 0 (idle, released) or its T = 1 value (open).
-        return _function(f"{slot}/{name}", _op("ifthen", inflating, expression, c(name)))
+        return _function(f"{slot}/{name}", _op("ifthen", c("inflating"), expression,
+                                               c(name) if otherwise is None else otherwise))
 
     return [
+        _value(f"{slot}/{AREA_FRACTION}", _op("ifthen", c("inflating"), _op(
+            "sum", c("start-area-fraction"),
+            _op("product", _op("difference", c("end-area-fraction"), c("start-area-fraction")), growth())), 0.0)),
         while_inflating("drag-area-ft2", _op("sum", c("start-drag-area-ft2"), _op(
             "product", _op("difference", c("end-drag-area-ft2"), c("start-drag-area-ft2")), growth()))),
         while_inflating("air-mass-slugs", _op("ifthen", has_mass, _op(
             "product", _p("atmosphere/rho-slugs_ft3"), c("air-mass-scale-ft3"), mass_shape), 0.0)),
-        # The inflow ends at full inflation (at T = 1 itself it is the one the canopy fills with).
+        # The inflow ends at full inflation (at T = 1 itself it is the one the canopy fills with); not inflating,
+        # the rate is zero, which is all jsbchute writes into it (at a fill and a release).
         while_inflating("air-mass-rate-slugs_sec", _op("ifthen", _op("and", has_mass, _op("le", elapsed, LAST_T)), _op(
             "quotient", _op("product", _p("atmosphere/rho-slugs_ft3"), c("air-mass-scale-ft3"), slope,
                             _op("difference", c("end-area-fraction"), c("start-area-fraction")), growth_rate),
-            c("filling-time-sec")), 0.0)),
+            c("filling-time-sec")), 0.0), otherwise=_v(0.0)),
     ]
+
+
+def _total(output):
+    """The sum of a slot output over the slots."""
+    return _op("sum", *(_p(f"{SLOT.format(k)}/{output}") for k in range(1, SLOTS + 1)))
 
 
 def _force(parent, name, frame, magnitude, direction):
@@ -229,7 +276,7 @@ def _force(parent, name, frame, magnitude, direction):
 
 
 def reactions_xml():
-    """The text of ``systems/parachute-reactions.xml``.
+    """The text of ``systems/parachute-reactions.xml``, one element of ``<external_reactions>`` a line.
 
     Returns
     -------
@@ -241,20 +288,21 @@ def reactions_xml():
             _declare(root, f"{SLOT.format(k)}/{name}", idle)
         for name in SLOT_OUTPUTS:
             _declare(root, f"{SLOT.format(k)}/{name}")
-    for name in (TOTAL_DRAG_AREA, TOTAL_AIR_MASS, TOTAL_AIR_MASS_RATE, AIRCRAFT_DISTANCE, OTHER_ALONG_PATH,
-                 *PATH.values(), AIR_MASS_SHARE, *(f"parachutes/{name}" for name in RELEASE_CONSTANTS)):
+    for name in (TOTAL_AIR_MASS, AIRCRAFT_DISTANCE, OTHER_ALONG_PATH, PATH["down"],
+                 *(f"parachutes/{name}" for name in RELEASE_CONSTANTS)):
         _declare(root, name)
     _declare(root, AIR_MASS_ACTS)
     _declare(root, DISTANCE_WANTED, 1.0)
     for name in RISER.values():
-        _declare(root, name)
+        if name != RISER["force-lbs"]:
+            _declare(root, name)
     for force in FORCES:
         _declare(root, f"{force}/{MAGNITUDE}")
     for k in range(1, SLOTS + 1):
         root.extend(_slot_functions(k))
-    for total, output in ((TOTAL_DRAG_AREA, "drag-area-ft2"), (TOTAL_AIR_MASS, "air-mass-slugs"),
-                          (TOTAL_AIR_MASS_RATE, "air-mass-rate-slugs_sec")):
-        root.append(_function(total, _op("sum", *(_p(f"{SLOT.format(k)}/{output}") for k in range(1, SLOTS + 1)))))
+    # The air mass is read five times a step, its rate three times (see _value).
+    root.append(_function(TOTAL_AIR_MASS, _total("air-mass-slugs")))
+    root.append(_value(TOTAL_AIR_MASS_RATE, _total("air-mass-rate-slugs_sec")))
     release = {name: _p(f"parachutes/{name}") for name in RELEASE_CONSTANTS}
     since = _op("difference", _p("simulation/sim-time-sec"), release["release/time-sec"])
     # Until the first deployment only (jsbchute then clears DISTANCE_WANTED).
@@ -272,31 +320,40 @@ def reactions_xml():
     tracking, share = _p(RISER["tracking"]), _p(RISER["canopy-share"])
     parts = [_op("difference", _p(f"forces/fb{axis}-external-lbs"), _op("product", share, _op(
         "sum", _p(f"forces/fb{axis}-aero-lbs"), _p(f"forces/fb{axis}-external-lbs")))) for axis in "xyz"]
-    root.append(_function(RISER["force-lbs"], _op("ifthen", tracking, _op(
-        "pow", _op("sum", *(_op("product", part, part) for part in parts)), 0.5), 0.0), after_the_forces=True))
+    root.append(_value(RISER["force-lbs"], _op("ifthen", tracking, _op(
+        "pow", _op("sum", *(_op("pow", part, 2.0) for part in parts)), 0.5), 0.0), after_the_forces=True))
     force, peak = _p(RISER["force-lbs"]), _p(RISER["peak-lbs"])
-    root.append(_function(RISER["peak-time-sec"], _op("ifthen", _op("and", tracking, _op("gt", force, peak)),
-                                                      _p("simulation/sim-time-sec"), _p(RISER["peak-time-sec"])),
-                          after_the_forces=True))
-    root.append(_function(RISER["peak-lbs"], _op("ifthen", tracking, _op("max", peak, force), peak),
-                          after_the_forces=True))
+    root.append(_function(RISER["peak-time-sec"], _op("ifthen", _p(RISER["tracking"]), _op(
+        "ifthen", _op("gt", force, peak), _p("simulation/sim-time-sec"), _p(RISER["peak-time-sec"])),
+        _p(RISER["peak-time-sec"])), after_the_forces=True))
+    root.append(_function(RISER["peak-lbs"], _op("ifthen", _p(RISER["tracking"]), _op("max", _p(RISER["peak-lbs"]),
+                                                                                       _p(RISER["force-lbs"])),
+                                                 _p(RISER["peak-lbs"])), after_the_forces=True))
 
-    drag, air_mass, rate = _p(TOTAL_DRAG_AREA), _p(TOTAL_AIR_MASS), _p(TOTAL_AIR_MASS_RATE)
+    air_mass, rate = _p(TOTAL_AIR_MASS), _p(TOTAL_AIR_MASS_RATE)
     body_mass, gravity, speed = _p("inertia/mass-slugs"), _p("accelerations/gravity-ft_sec2"), _p("velocities/vt-fps")
-    # What the air-mass forces share, once per step, and nothing of it without an air mass.
+    # What the air-mass forces share, once per step, and nothing of it without an air mass. Whether it acts and
+    # sin(gamma) are read five times a step (see _value).
     acts = _p(AIR_MASS_ACTS)
     root.append(_function(AIR_MASS_ACTS, _op("or", _op("nq", air_mass, 0.0), _op("nq", rate, 0.0))))
     for axis, name in PATH.items():
-        root.append(_function(name, _op("ifthen", acts, _op("quotient", _air_velocity(axis), speed), 0.0)))
-    root.append(_function(AIR_MASS_SHARE, _op("ifthen", acts, _op(
+        root.append((_function if axis == "down" else _value)(
+            name, _op("ifthen", acts, _op("quotient", _air_velocity(axis), speed), 0.0)))
+    root.append(_value(AIR_MASS_SHARE, _op("ifthen", acts, _op(
         "quotient", _op("product", air_mass, body_mass, gravity), _op("sum", body_mass, air_mass)), 0.0)))
     sin_path = _p(PATH["down"])
 
+    drag_force = _p(f"{DRAG_FORCE}/{MAGNITUDE}")
+    # The total drag area is read once a step, here: named here, it is evaluated here and at each read (the
+    # same value: what it sums is held between steps).
+    drag = _total("drag-area-ft2")
+    drag.set("name", TOTAL_DRAG_AREA)
     _force(root, "parachute-drag", "WIND", _op("product", _p("aero/qbar-psf"), drag), (-1, 0, 0))
+    # The drag's magnitude, qbar (C_D S), is this step's: JSBSim evaluates the forces in order.
     along = _op("quotient", _op(
         "difference",
         _op("sum", _op("product", body_mass, gravity, sin_path), _p(OTHER_ALONG_PATH)),
-        _op("sum", _p("forces/fwx-aero-lbs"), _op("product", _p("aero/qbar-psf"), drag), _op("product", rate, speed))),
+        _op("sum", _p("forces/fwx-aero-lbs"), drag_force, _op("product", rate, speed))),
         _op("sum", body_mass, air_mass))
     _force(root, "parachute-mass", "WIND",
            _op("ifthen", acts, _op("sum", _op("product", rate, speed), _op("product", air_mass, along)), 0.0),
@@ -309,8 +366,8 @@ def reactions_xml():
                   _op("product", share, _op("difference", _op("product", sin_path, sin_path), 1.0)))
     for force, component, direction in zip(NORMAL_FORCES, components, ((1, 0, 0), (0, 1, 0), (0, 0, 1))):
         _force(root, force.split("/")[-1], "LOCAL", component, direction)
-    ET.indent(root)
-    return '<?xml version="1.0"?>\n<!--' + _HEADER + "-->\n" + ET.tostring(root, encoding="unicode") + "\n"
+    lines = "\n  ".join(ET.tostring(child, encoding="unicode") for child in root)
+    return f'<?xml version="1.0"?>\n<!--{_HEADER}-->\n<external_reactions>\n  {lines}\n</external_reactions>\n'
 
 
 if __name__ == "__main__":  # pragma: no cover - the file's writer
