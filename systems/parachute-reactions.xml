@@ -3,7 +3,10 @@
   The parachutes' forces on a JSBSim model, applied at the riser attachment (jsbchute
   sets the forces' locations to the model's parachutes/attach-x-in, -y-in and -z-in
   when it declares them, else to its CG). Written by jsbchute.coupling.reactions (run
-  python -m jsbchute.coupling.reactions to write it again); its docstring explains it.
+  python -m jsbchute.coupling.reactions in the JSBSim root to write it again); its docstring
+  explains it.
+  This file flies 4 canopies (slots 1 to 4); parachute-reactions.xml flies four, and a model with
+  fewer canopies may include parachute-reactions-1.xml or -2.xml, which load and step faster.
 
   Each canopy of a drop has a slot parachutes/slot-K/ whose constants jsbchute writes at
   each opening; the functions below evaluate its inflation schedule every step - drag

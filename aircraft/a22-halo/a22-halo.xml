@@ -54,7 +54,7 @@
   </ground_reactions>
   <system file="parachute-drogue-15ft"/>
   <system file="parachute-g12-main"/>
-  <external_reactions file="../../systems/parachute-reactions.xml"/>
+  <external_reactions file="../../systems/parachute-reactions-2.xml"/>
   <aerodynamics>
     <property value="1.05">aero/payload-cd</property>
     <axis name="DRAG">

@@ -24,6 +24,6 @@
   </mass_balance>
   <ground_reactions file="../flat28-common/ground-reactions.xml"/>
   <system file="parachute-flat28"/>
-  <external_reactions file="../../systems/parachute-reactions.xml"/>
+  <external_reactions file="../../systems/parachute-reactions-1.xml"/>
   <aerodynamics file="../flat28-common/aerodynamics.xml"/>
 </fdm_config>

@@ -48,7 +48,7 @@
     </contact>
   </ground_reactions>
   <system file="parachute-g11-reefed"/>
-  <external_reactions file="../../systems/parachute-reactions.xml"/>
+  <external_reactions file="../../systems/parachute-reactions-1.xml"/>
   <aerodynamics>
     <property value="1.05">aero/payload-cd</property>
     <axis name="DRAG">

@@ -27,7 +27,7 @@ LIFT = """
       <direction><x>0</x><y>0</y><z>-1</z></direction>
     </force>
   """
-REACTIONS = '<external_reactions file="../../systems/parachute-reactions.xml"/>'
+REACTIONS = '<external_reactions file="../../systems/parachute-reactions-1.xml"/>'
 #: The descent is steady to well within this at the last row before landing [lb].
 STEADY_DESCENT_TOLERANCE_LBS = 1.0
 #: The held air mass's inertia in the slowly slowing descent of 200 lb (0.02 lb measured) [lb].

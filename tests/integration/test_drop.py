@@ -142,7 +142,7 @@ def test_model_without_parachute(tmp_path):
     shutil.copytree(jsbsim_root() / "aircraft" / "flat28-common", root / "aircraft" / "flat28-common")
     model = (jsbsim_root() / "aircraft" / "flat28-200lb" / "flat28-200lb.xml").read_text()
     model = model.replace('<system file="parachute-flat28"/>', "")
-    model = model.replace('<external_reactions file="../../systems/parachute-reactions.xml"/>', "")
+    model = model.replace('<external_reactions file="../../systems/parachute-reactions-1.xml"/>', "")
     (root / "aircraft" / "bare" / "bare.xml").write_text(model)
     (root / "scripts").mkdir()
     script = root / "scripts" / "drop.xml"

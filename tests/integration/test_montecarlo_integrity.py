@@ -159,7 +159,7 @@ def test_model_files_follow_the_includes(tmp_path):
     files = model_files("flat28-440lb")
     assert set(files) == {"aircraft/flat28-440lb/flat28-440lb.xml", "aircraft/flat28-common/metrics.xml",
                           "aircraft/flat28-common/ground-reactions.xml", "aircraft/flat28-common/aerodynamics.xml",
-                          "systems/parachute-flat28.xml", "systems/parachute-reactions.xml"}
+                          "systems/parachute-flat28.xml", "systems/parachute-reactions-1.xml"}
     # A copy of the root with one included file changed: that file's digest alone changes.
     for folder in ("aircraft", "systems"):
         shutil.copytree(ROOT / folder, tmp_path / folder)

@@ -393,3 +393,15 @@ def test_a_load_leaves_at_the_true_airspeed_whatever_the_wind(wind_east_fps):
     still, windy = (Drop.from_options("g12-a22", 1800.0, 220.0, heading_deg=90.0, wind=lambda _, east=east: (0.0, east))
                     .run().summary for east in (0.0, wind_east_fps))
     assert windy.snatch_velocity_fps == pytest.approx(still.snatch_velocity_fps, abs=SAME_AIRSPEED_FPS)
+
+
+def test_a_model_with_more_canopies_than_its_reactions_file_flies_is_refused(tmp_path):
+    """A lighter reactions file (one slot) under a model of two canopies: one line naming the file that flies them."""
+    root = jsbsim_root()
+    for folder in ("aircraft", "systems"):
+        shutil.copytree(root / folder, tmp_path / folder)
+    model = tmp_path / "aircraft" / "a22-halo" / "a22-halo.xml"
+    model.write_text(model.read_text().replace("parachute-reactions-2.xml", "parachute-reactions-1.xml"))
+    with pytest.raises(DropError, match=r"the model carries 2 canopies \(drogue, main\); its reactions file flies 1: "
+                                        r"include systems/parachute-reactions.xml, which flies 4$"):
+        Drop.from_options("a22-halo", 8000.0, 250.0, canopy="drogue", root=tmp_path).run()

@@ -6,6 +6,8 @@ step are compared with :meth:`jsbchute.opening.schedule.InflationSchedule.evalua
 at the same time and density. Open or released, a slot holds what the drop wrote.
 """
 
+import shutil
+
 import jsbsim
 import pytest
 from jsbchute.coupling.reactions import (
@@ -34,19 +36,30 @@ SCHEDULES = {
 }
 
 
-def _model():
-    fdm = jsbsim.FGFDMExec(str(jsbsim_root()))
+@pytest.fixture(scope="module")
+def whole_file_root(tmp_path_factory):
+    """The project's root with flat28-200lb flying the whole reactions file (four slots, as a user model would)."""
+    root = tmp_path_factory.mktemp("root")
+    for folder in ("aircraft", "systems", "scripts"):
+        shutil.copytree(jsbsim_root() / folder, root / folder)
+    model = root / "aircraft" / "flat28-200lb" / "flat28-200lb.xml"
+    model.write_text(model.read_text().replace("parachute-reactions-1.xml", "parachute-reactions.xml"))
+    return root
+
+
+def _model(root):
+    fdm = jsbsim.FGFDMExec(str(root))
     fdm.set_debug_level(0)
-    fdm.load_script(str(jsbsim_root() / "scripts" / "flat28-200lb-6000ft.xml"))
+    fdm.load_script(str(root / "scripts" / "flat28-200lb-6000ft.xml"))
     fdm.run_ic()
     return fdm
 
 
 @pytest.mark.parametrize("name", SCHEDULES)
-def test_jsbsim_evaluates_the_packages_schedule(name):
+def test_jsbsim_evaluates_the_packages_schedule(name, whole_file_root):
     schedule = SCHEDULES[name]
     count = 2 if "cluster" in name else 1
-    fdm = _model()
+    fdm = _model(whole_file_root)
     slot, start = SLOT.format(2), 0.05
     constants = {"start-time-sec": start, "filling-time-sec": schedule.filling_time_s,
                  "area-exponent": schedule.area_exponent, "start-area-fraction": schedule.start_area_fraction,
@@ -73,9 +86,9 @@ def test_jsbsim_evaluates_the_packages_schedule(name):
     assert fdm["parachutes/drag-area-ft2"] == pytest.approx(fdm[f"{slot}/drag-area-ft2"], rel=1e-15)
 
 
-def test_an_open_or_released_slot_holds_what_the_drop_wrote():
+def test_an_open_or_released_slot_holds_what_the_drop_wrote(whole_file_root):
     """As :meth:`jsbchute.coupling.parachute.Parachute.hold` and ``release`` write them, in two slots at once."""
-    fdm = _model()
+    fdm = _model(whole_file_root)
     held = {SLOT.format(1): (461.8, 12.5, 0.0), SLOT.format(3): (590.0, 3.25, 0.0)}
     for slot, outputs in held.items():
         fdm[f"{slot}/end-drag-area-ft2"] = 2 * outputs[0]

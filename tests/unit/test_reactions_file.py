@@ -1,17 +1,21 @@
-"""systems/parachute-reactions.xml is what jsbchute.coupling.reactions writes."""
+"""The reactions files in systems/ are what jsbchute.coupling.reactions writes."""
 
-from jsbchute.coupling.reactions import SLOTS, reactions_xml
+import pytest
+from jsbchute.coupling.reactions import REACTIONS_FILES, SLOTS, reactions_xml
 from jsbchute.coupling.scripts import jsbsim_root
 
 
-def test_the_reactions_file_is_the_generators():
-    path = jsbsim_root() / "systems" / "parachute-reactions.xml"
-    assert path.read_text() == reactions_xml(), (
-        "systems/parachute-reactions.xml is stale: run python -m jsbchute.coupling.reactions > "
-        "systems/parachute-reactions.xml")
+@pytest.mark.parametrize("slots, name", REACTIONS_FILES.items())
+def test_the_reactions_files_are_the_generators(slots, name):
+    path = jsbsim_root() / "systems" / name
+    assert path.read_text() == reactions_xml(slots), (
+        f"systems/{name} is stale: run python -m jsbchute.coupling.reactions in the root, which writes them all")
 
 
-def test_every_slot_is_declared():
-    text = reactions_xml()
-    for k in range(1, SLOTS + 1):
+@pytest.mark.parametrize("slots", REACTIONS_FILES)
+def test_a_file_declares_its_slots_and_no_more(slots):
+    text = reactions_xml(slots)
+    for k in range(1, slots + 1):
         assert f"parachutes/slot-{k}/inflating" in text and f"parachutes/slot-{k}/drag-area-ft2" in text
+    assert f"parachutes/slot-{slots + 1}/" not in text
+    assert max(REACTIONS_FILES) == SLOTS

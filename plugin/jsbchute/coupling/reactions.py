@@ -65,9 +65,14 @@ References
 
 import math
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 #: Canopies a model may carry (slots of the reactions file).
 SLOTS = 4
+#: The reactions files in systems/, by the canopies they fly: the whole one, and lighter ones for a
+#: model with fewer canopies (JSBSim loads and steps every slot's functions, used or not: a
+#: one-canopy model loads in 37 % fewer instructions with one slot).
+REACTIONS_FILES = {SLOTS: "parachute-reactions.xml", 2: "parachute-reactions-2.xml", 1: "parachute-reactions-1.xml"}
 SLOT = "parachutes/slot-{}"
 #: What jsbchute writes into a slot at each opening, fill and release, with its value when idle.
 SLOT_CONSTANTS = {
@@ -120,7 +125,10 @@ _HEADER = """
   The parachutes' forces on a JSBSim model, applied at the riser attachment (jsbchute
   sets the forces' locations to the model's parachutes/attach-x-in, -y-in and -z-in
   when it declares them, else to its CG). Written by jsbchute.coupling.reactions (run
-  python -m jsbchute.coupling.reactions to write it again); its docstring explains it.
+  python -m jsbchute.coupling.reactions in the JSBSim root to write it again); its docstring
+  explains it.
+  This file flies SLOTS_FLOWN; parachute-reactions.xml flies four, and a model with
+  fewer canopies may include parachute-reactions-1.xml or -2.xml, which load and step faster.
 
   Each canopy of a drop has a slot parachutes/slot-K/ whose constants jsbchute writes at
   each opening; the functions below evaluate its inflation schedule every step - drag
@@ -259,9 +267,10 @@ def _slot_functions(k):
     ]
 
 
-def _total(output):
-    """The sum of a slot output over the slots."""
-    return _op("sum", *(_p(f"{SLOT.format(k)}/{output}") for k in range(1, SLOTS + 1)))
+def _total(output, slots):
+    """The sum of a slot output over the slots (the output itself for one)."""
+    terms = [_p(f"{SLOT.format(k)}/{output}") for k in range(1, slots + 1)]
+    return terms[0] if slots == 1 else _op("sum", *terms)
 
 
 def _force(parent, name, frame, magnitude, direction):
@@ -275,15 +284,20 @@ def _force(parent, name, frame, magnitude, direction):
         ET.SubElement(direction_element, axis).text = str(value)
 
 
-def reactions_xml():
-    """The text of ``systems/parachute-reactions.xml``, one element of ``<external_reactions>`` a line.
+def reactions_xml(slots=SLOTS):
+    """The text of a reactions file (:data:`REACTIONS_FILES`), one element of ``<external_reactions>`` a line.
+
+    Parameters
+    ----------
+    slots : int
+        The canopies it flies, 1 to :data:`SLOTS`.
 
     Returns
     -------
     str
     """
     root = ET.Element("external_reactions")
-    for k in range(1, SLOTS + 1):
+    for k in range(1, slots + 1):
         for name, idle in SLOT_CONSTANTS.items():
             _declare(root, f"{SLOT.format(k)}/{name}", idle)
         for name in SLOT_OUTPUTS:
@@ -298,11 +312,11 @@ def reactions_xml():
             _declare(root, name)
     for force in FORCES:
         _declare(root, f"{force}/{MAGNITUDE}")
-    for k in range(1, SLOTS + 1):
+    for k in range(1, slots + 1):
         root.extend(_slot_functions(k))
     # The air mass is read five times a step, its rate three times (see _value).
-    root.append(_function(TOTAL_AIR_MASS, _total("air-mass-slugs")))
-    root.append(_value(TOTAL_AIR_MASS_RATE, _total("air-mass-rate-slugs_sec")))
+    root.append(_function(TOTAL_AIR_MASS, _total("air-mass-slugs", slots)))
+    root.append(_value(TOTAL_AIR_MASS_RATE, _total("air-mass-rate-slugs_sec", slots)))
     release = {name: _p(f"parachutes/{name}") for name in RELEASE_CONSTANTS}
     since = _op("difference", _p("simulation/sim-time-sec"), release["release/time-sec"])
     # Until the first deployment only (jsbchute then clears DISTANCE_WANTED).
@@ -346,7 +360,7 @@ def reactions_xml():
     drag_force = _p(f"{DRAG_FORCE}/{MAGNITUDE}")
     # The total drag area is read once a step, here: named here, it is evaluated here and at each read (the
     # same value: what it sums is held between steps).
-    drag = _total("drag-area-ft2")
+    drag = _total("drag-area-ft2", slots)
     drag.set("name", TOTAL_DRAG_AREA)
     _force(root, "parachute-drag", "WIND", _op("product", _p("aero/qbar-psf"), drag), (-1, 0, 0))
     # The drag's magnitude, qbar (C_D S), is this step's: JSBSim evaluates the forces in order.
@@ -367,8 +381,32 @@ def reactions_xml():
     for force, component, direction in zip(NORMAL_FORCES, components, ((1, 0, 0), (0, 1, 0), (0, 0, 1))):
         _force(root, force.split("/")[-1], "LOCAL", component, direction)
     lines = "\n  ".join(ET.tostring(child, encoding="unicode") for child in root)
-    return f'<?xml version="1.0"?>\n<!--{_HEADER}-->\n<external_reactions>\n  {lines}\n</external_reactions>\n'
+    header = _HEADER.replace("SLOTS_FLOWN", f"{slots} canopies (slots 1 to {slots})" if slots > 1 else "one canopy (slot 1)")
+    return f'<?xml version="1.0"?>\n<!--{header}-->\n<external_reactions>\n  {lines}\n</external_reactions>\n'
 
 
-if __name__ == "__main__":  # pragma: no cover - the file's writer
-    print(reactions_xml(), end="")
+def write_reactions_files(systems):
+    """Write every reactions file of :data:`REACTIONS_FILES` into a JSBSim root's ``systems/`` folder.
+
+    Parameters
+    ----------
+    systems : Path
+        The folder.
+
+    Returns
+    -------
+    list of Path
+    """
+    paths = []
+    for slots, name in REACTIONS_FILES.items():
+        path = Path(systems) / name
+        path.write_text(reactions_xml(slots))
+        paths.append(path)
+    return paths
+
+
+if __name__ == "__main__":  # pragma: no cover - the files' writer: python -m jsbchute.coupling.reactions [SYSTEMS]
+    import sys
+
+    for written in write_reactions_files(sys.argv[1] if len(sys.argv) > 1 else "systems"):
+        print(f"wrote {written}")
