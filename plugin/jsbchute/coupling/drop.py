@@ -137,6 +137,9 @@ DESCENT_RECORD_INTERVAL_S = 1.0
 #: interval is the mean of a profile linear across it.
 WIND_INTERVAL_S = 0.1
 WIND_UPDATE_FT = 25.0
+#: The quiet loop looks for ground contact at every step of a chunk that could reach the ground
+#: (:meth:`_Simulation._could_reach_ground`): within twice its fall and this [ft].
+GROUND_MARGIN_FT = 10.0
 #: After full inflation every step is recorded until the transient has settled: the
 #: acceleration within this many g of the steady descent's (none).
 SETTLED_ACCELERATION_G = 0.2
@@ -934,8 +937,12 @@ class _Simulation:
             # fitted; the script's step stays the script's, but for the cutters' time.
             self._set_step((end - now) / steps if self.fitted_dt > self.script_dt or end == disreef
                            else self.fitted_dt)
+            if on_ground() >= 0.5:
+                return self._landed()
+            # The ground is looked for at every step only where the chunk could reach it.
+            near_ground = self._could_reach_ground(steps * self.dt)
             for _ in range(steps):
-                if on_ground() >= 0.5:
+                if near_ground and on_ground() >= 0.5:
                     return self._landed()
                 if legacy_distance:
                     self._write_legacy_distance()
@@ -944,6 +951,13 @@ class _Simulation:
                 for commanded in watched:
                     if commanded():
                         return None
+
+    def _could_reach_ground(self, span_s):
+        """Whether the load could touch the ground within ``span_s`` [s]: twice the fall at its descent rate and
+        a g of acceleration, and :data:`GROUND_MARGIN_FT`, against its height."""
+        read = self.read
+        fall = abs(read.v_down()) * span_s + STANDARD_GRAVITY * span_s**2
+        return read.height() < 2.0 * fall + GROUND_MARGIN_FT
 
     def _next_disreef(self):
         """When the next reefed stage's cutters fire [s] (inf when none is waiting)."""
