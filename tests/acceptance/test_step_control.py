@@ -104,3 +104,33 @@ def test_in_turbulence_the_default_step_disperses_as_the_fixed_step_does(tmp_pat
             f"{name}: the means differ by {difference:.2f}, {abs(difference) / standard_error[k]:.1f} standard errors")
         ratio = default[:, k].std(ddof=1) / fixed[:, k].std(ddof=1)
         assert 1 / SPREAD_RATIO < ratio < SPREAD_RATIO, f"{name}: the standard deviations differ by a ratio {ratio:.2f}"
+
+
+#: A stage's cutters fire at the snatch plus their delay, to rounding [s], whatever the step and the
+#: wind updates around them (some delays once hung the fixed step's loop, others came a step late).
+DISREEF_TIME_S = 1e-9
+KNOT_FPS = 1.68781
+
+
+@pytest.mark.parametrize("fixed_step", [True, False], ids=["fixed", "default"])
+@pytest.mark.parametrize("delay_s", [10.0, 10.37, 12.123])
+def test_a_disreef_comes_at_its_time(fixed_step, delay_s):
+    import signal
+
+    def hung(*_):
+        raise TimeoutError("the drop did not end within 60 s")
+
+    def wind(altitude_ft):
+        return -(8 + 27 * min(max(altitude_ft, 0.0), 3000.0) / 3000.0) * KNOT_FPS, 0.0
+
+    previous = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(60)
+    try:
+        result = Drop.from_options("g11-reefed", 3000.0, 200.0, canopy="main", fixed_step=fixed_step, wind=wind,
+                                   properties={"parachutes/main/reef1/disreef-delay-sec": delay_s}).run()
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    reefed, disreefed = result.summary.stages
+    assert result.status.value == "ok" and disreefed["stage"] == "disreefed"
+    assert disreefed["snatch_time_s"] == pytest.approx(reefed["snatch_time_s"] + delay_s, abs=DISREEF_TIME_S)

@@ -105,7 +105,7 @@ from ..opening.model import VELOCITY_LIMIT, WEIGHT_LIMIT
 from ..physics.atmosphere import STANDARD_GRAVITY
 from .atmosphere import release_air, write_air
 from .contract import ATTACH, DEPLOY, LEGACY, LEGACY_AIRCRAFT_DISTANCE, RELEASE, find_canopies
-from .parachute import DEPLOYING, INFLATING, OPEN, RELEASED, STOWED, Parachute, payload_weight
+from .parachute import DEPLOYING, INFLATING, OPEN, RELEASED, STOWED, TIME_TOLERANCE_S, Parachute, payload_weight
 from .reactions import (
     AIRCRAFT_DISTANCE,
     DISTANCE_WANTED,
@@ -913,7 +913,7 @@ class _Simulation:
         self.next_step_s = time()
         while True:
             now = time()
-            if now >= disreef - 1e-9:
+            if now >= disreef - TIME_TOLERANCE_S:
                 return None
             if now >= self.next_record_s - 1e-9:
                 self._record()
@@ -933,10 +933,15 @@ class _Simulation:
                 self._write_wind(now)
             end = min(self.next_record_s, self.next_wind_s if winds else math.inf, disreef, self.next_step_s)
             steps = max(1, math.ceil((end - now) / self.fitted_dt - 1e-9))
-            # Fitted steps end the chunk on its end (a row, a wind update, the cutters' time), at most as long as
-            # fitted; the script's step stays the script's, but for the cutters' time.
-            self._set_step((end - now) / steps if self.fitted_dt > self.script_dt or end == disreef
-                           else self.fitted_dt)
+            if self.fitted_dt > self.script_dt:
+                # Fitted steps end the chunk on its end (a row, a wind update, the cutters' time).
+                self._set_step((end - now) / steps)
+            elif now + steps * self.fitted_dt > disreef + TIME_TOLERANCE_S or end == disreef:
+                # The script's step stays the script's, but for the last steps to the cutters' time.
+                steps = max(1, math.ceil((disreef - now) / self.fitted_dt - 1e-9))
+                self._set_step((disreef - now) / steps)
+            else:
+                self._set_step(self.fitted_dt)
             if on_ground() >= 0.5:
                 return self._landed()
             # The ground is looked for at every step only where the chunk could reach it.
@@ -983,7 +988,7 @@ class _Simulation:
         dt = min([self.script_dt, *(step for step in (p.step_wanted(now) for p in self.parachutes)
                                     if step is not None)])
         until = self._next_disreef() - now
-        return until if 1e-9 < until < dt else dt
+        return until if TIME_TOLERANCE_S < until < dt else dt
 
     def _prepare_step(self, now):
         """The coming busy step: its length (:meth:`_busy_step`), the lines paid out, the air."""

@@ -46,6 +46,9 @@ MIN_INFLATION_STEPS = 100
 #: an inflation takes MIN_INFLATION_STEPS), and over one inflation step after its end.
 INFLATION_SUBSTEPS = 16
 FINE_INFLATION_STEPS = 2
+#: Times within this of an event's [s] are at it: the loops land steps on an inflation's end and a
+#: stage's cutters, to rounding.
+TIME_TOLERANCE_S = 1e-9
 
 
 @dataclass
@@ -253,7 +256,7 @@ class Parachute:
 
     def disreef_due(self, time_s):
         """Whether the present reefed stage's cutters have fired."""
-        return self.state == OPEN and time_s >= self.disreef_time_s
+        return self.state == OPEN and time_s >= self.disreef_time_s - TIME_TOLERANCE_S
 
     def disreef(self, time_s, conditions, payload_weight_lb):
         """The cutters fire: the next stage opens from the reefed state. See :meth:`open_stage`."""
@@ -352,7 +355,7 @@ class Parachute:
         fine = time_s - self.inflation_start_s <= FINE_INFLATION_STEPS * self.inflation_dt
         step = self.inflation_dt / INFLATION_SUBSTEPS if fine else self.inflation_dt
         left = self.inflation_start_s + self.filling_time_s - time_s
-        return left if 0.0 < left < step else step
+        return left if TIME_TOLERANCE_S < left < step else step
 
     def step_changes_at(self, time_s):
         """When :meth:`step_wanted` next changes after ``time_s`` [s] (inf when it has no more say)."""
@@ -366,7 +369,7 @@ class Parachute:
 
     def filled(self, time_s):
         """Whether JSBSim has applied the stage's full inflation (T = 1) in the last step."""
-        return time_s >= self.inflation_start_s + self.filling_time_s
+        return time_s >= self.inflation_start_s + self.filling_time_s - TIME_TOLERANCE_S
 
     def hold(self, time_s, density):
         """Full inflation at ``time_s`` [s]: open, the air masses held at ``density`` [slug/ft^3], their rate zero."""
