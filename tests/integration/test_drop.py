@@ -267,3 +267,14 @@ def test_a_run_step_that_cannot_fly_is_refused(tmp_path, dt):
 def test_a_release_heading_must_be_an_angle():
     with pytest.raises(DropError, match="heading_deg = nan deg is outside the accepted range"):
         Drop.from_options("flat28-200lb", 6000.0, 250.0, heading_deg=float("nan"))
+
+
+@pytest.mark.jsbsim
+def test_a_drop_whose_loops_stop_advancing_is_stopped_not_hung(monkeypatch):
+    """A loop that hands over without stepping, forever (a fault once seen at a disreef), ends in one DropError."""
+    from jsbchute.coupling import drop as drop_module
+
+    monkeypatch.setattr(drop_module._Simulation, "_quiet_steps", lambda self: None)
+    with pytest.raises(DropError, match=r"the drop stopped advancing at t = 0\.000000 s \(the canopies parachute "
+                                        r"stowed\): a jsbchute fault"):
+        Drop("scripts/demo.xml").run()

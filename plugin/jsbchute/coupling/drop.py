@@ -143,6 +143,8 @@ GROUND_MARGIN_FT = 10.0
 #: After full inflation every step is recorded until the transient has settled: the
 #: acceleration within this many g of the steady descent's (none).
 SETTLED_ACCELERATION_G = 0.2
+#: A drop whose loops hand over this many times in a row without a step or an event is stopped.
+STALLED_HANDOVERS = 100
 #: While the system settles in a drop kept for its summary, its acceleration is checked this often [s].
 SETTLE_CHECK_S = 0.05
 
@@ -742,7 +744,12 @@ class _Simulation:
         return self._finish(status)
 
     def _fly(self):
-        """The canopies' events, then the busy, coasting or quiet loop, until the drop ends; its Status."""
+        """The canopies' events, then the busy, coasting or quiet loop, until the drop ends; its Status.
+
+        A loop that hands over without a step or an event, over and over, would hang the drop: after
+        :data:`STALLED_HANDOVERS` such hand-overs the drop stops with a DropError saying where.
+        """
+        stalled, last = 0, None
         while True:
             outcome = self._canopy_events(self.read.time())
             if outcome is None:
@@ -754,6 +761,13 @@ class _Simulation:
                     outcome = self._busy_steps()
             if outcome is not None:
                 return outcome
+            state = (self.read.time(), self.settling, *((p.state, p.stage) for p in self.parachutes))
+            stalled = stalled + 1 if state == last else 0
+            last = state
+            if stalled > STALLED_HANDOVERS:
+                raise DropError(f"{self.source}: the drop stopped advancing at t = {state[0]:.6f} s (the canopies "
+                                f"{', '.join(p.label() for p in self.parachutes)}): a jsbchute fault, please report it "
+                                "with the script")
 
     def _coasting(self):
         """Whether a busy phase can be flown without Python at every step: a drop kept for its summary
