@@ -165,14 +165,18 @@ def write_columns(path, columns, digits=6):
     InputError
         If the file cannot be written.
     """
-    path = Path(path)
     cells = [_column_cells(values, digits) for values in columns.values()]
     lines = [",".join(map(_quoted, columns)), *map(",".join, zip(*cells))]
+    # The csv module's line ends, as the rows written by RowWriter have them.
+    return _write_whole(path, "\r\n".join(lines) + "\r\n")
+
+
+def _write_whole(path, text):
+    """Write ``text`` to a temporary file beside ``path``, then rename it to ``path``; the path, or an InputError."""
+    path = Path(path)
     temporary = path.with_name(f".{path.name}.tmp")
     try:
-        # The csv module's line ends, as the rows written by RowWriter have them.
-        with open(temporary, "w", newline="") as handle:
-            handle.write("\r\n".join(lines) + "\r\n")
+        temporary.write_text(text, newline="")
         os.replace(temporary, path)
     except OSError as error:
         with contextlib.suppress(OSError):
@@ -329,16 +333,7 @@ def write_json(path, value):
     InputError
         If the file cannot be written.
     """
-    path = Path(path)
-    temporary = path.with_name(f".{path.name}.tmp")
-    try:
-        temporary.write_text(json_text(value) + "\n")
-        os.replace(temporary, path)
-    except OSError as error:
-        with contextlib.suppress(OSError):
-            temporary.unlink()
-        raise cannot_write(path, error) from None
-    return path
+    return _write_whole(path, json_text(value) + "\n")
 
 
 def write_outputs(result, directory, plot=True):
