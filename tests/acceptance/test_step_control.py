@@ -75,7 +75,7 @@ def test_a_drop_kept_for_its_summary_has_every_steps_peaks(script):
 #: step does (its filters are stepped at the longer step in the descent), so single drops differ; their
 #: dispersion must not. Over this many samples of the G-12/A-22 example's Monte Carlo inputs, the means of
 #: the time of fall and of the impact point agree within this many standard errors of their difference,
-#: and the standard deviations within this ratio (measured on 150 samples: means within 0.6 standard
+#: and the standard deviations within this ratio (measured on 150 samples of another seed's run: means within 0.6 standard
 #: errors, standard deviations within 3 %).
 TURBULENT_SAMPLES = 100
 MEANS_WITHIN_STANDARD_ERRORS = 3.0

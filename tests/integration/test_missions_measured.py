@@ -45,7 +45,7 @@ STICK_SPACING_FT = 0.05
 FORM_TIME_OF_FALL = 0.01
 FORM_FORWARD_TRAVEL = 0.001
 #: The steady rate of fall in the sounding's air against the standard's, over sqrt(rho_standard / rho) at
-#: the last row: that row is within 0.1 g of steady, not exactly steady (measured 9e-5).
+#: the last row: that row is within 0.2 g of steady, not exactly steady (measured 9e-5).
 STEADY_DESCENT = 1e-3
 #: A release s seconds late lands s x the ground velocity further on within this [ft] (measured
 #: 0.01 ft; turbulence is seeded, the wind the same at every point of the plane).

@@ -1,8 +1,10 @@
 """A user's own JSBSim model given a parachute (issue 9): the jsbsim package's aircraft/mk82, a 500 lb
 store, retarded by systems/parachute-retarder-6ft.xml through the two documented includes."""
 
+import math
 import os
 import shutil
+from pathlib import Path
 
 import jsbsim
 import numpy as np
@@ -99,3 +101,39 @@ def test_the_retarded_store_does_not_tumble(retarded_mk82, step):
     assert np.abs(alpha[opened]).max() < MAX_ANGLE_OF_ATTACK_DEG
     assert theta[opened].max() < 0.0
     assert theta[-1] < -80.0 and abs(theta[-1] - gamma[-1]) < MAX_ANGLE_OF_ATTACK_DEG
+
+
+#: The retarded mk82 from 20,000 ft, default step against the fixed step: the same landing within this [ft]
+#: (measured 0.32 ft; its nose-forward stability, flown at the descent's 0.2 s step, once swung it ever wider
+#: until its state was no number).
+HIGH_RELEASE_LANDING_FT = 2.0
+
+
+def test_a_stiff_store_released_high_lands_where_the_fixed_step_lands_it(retarded_mk82, tmp_path):
+    result, _ = retarded_mk82[SCRIPT_STEP_S]
+    root = Path(result.summary.script).parents[1]
+    (root / "aircraft" / "mk82" / "high-release.xml").write_text(release_initialization(20000.0, 600.0))
+    script = tmp_path / "high.xml"
+    script.write_text(Path(result.summary.script).read_text().replace('initialize="release"', 'initialize="high-release"')
+                      .replace('end="120"', 'end="1500"'))
+    fixed, default = (Drop(script, root=root, fixed_step=fixed_step).run() for fixed_step in (True, False))
+    assert np.isfinite(default.history["altitude_ft"]).all()
+    miss = math.hypot(default.summary.landing_north_ft - fixed.summary.landing_north_ft,
+                      default.summary.landing_east_ft - fixed.summary.landing_east_ft)
+    assert miss < HIGH_RELEASE_LANDING_FT, f"lands {miss:.2f} ft from the fixed step's landing point"
+
+
+def test_a_state_that_diverges_is_one_error_not_a_history_of_empty_cells(retarded_mk82, tmp_path, monkeypatch):
+    """With the attitude's bound lifted, the same drop swings to no number: the drop stops there, saying so."""
+    from jsbchute import DropError
+    from jsbchute.coupling import steps
+
+    monkeypatch.setattr(steps, "MAX_ATTITUDE_PHASE_PER_STEP_RAD", 30.0)
+    result, _ = retarded_mk82[SCRIPT_STEP_S]
+    root = Path(result.summary.script).parents[1]
+    (root / "aircraft" / "mk82" / "high-release.xml").write_text(release_initialization(20000.0, 600.0))
+    script = tmp_path / "high.xml"
+    script.write_text(Path(result.summary.script).read_text().replace('initialize="release"', 'initialize="high-release"')
+                      .replace('end="120"', 'end="1500"'))
+    with pytest.raises(DropError, match=r"the state diverged \(no number from t = [\d.]+ s\); fly it with --fixed-step"):
+        Drop(script, root=root).run()

@@ -117,7 +117,7 @@ from .reactions import (
     TOTAL_AIR_MASS,
 )
 from .scripts import drop_script, jsbsim_root, release_initialization, script_root
-from .steps import MAX_FITTED_STEP_S, STEP_REVIEW_STEPS, fitted_step, ground_approach_s
+from .steps import MAX_FITTED_STEP_S, STEP_REVIEW_STEPS, attitude_frequency, fitted_step, ground_approach_s
 
 #: Columns of a drop's time history.
 HISTORY_COLUMNS = (
@@ -175,6 +175,7 @@ class Status(str, enum.Enum):
     INVALID_CANOPY = "invalid canopy at snatch"
     INVALID_COMMAND = "invalid parachute command"
     SCRIPT_FAILED = "JSBSim stopped the run script"
+    DIVERGED = "the state diverged"
 
     def __str__(self):
         return self.value
@@ -653,6 +654,7 @@ class _Simulation:
             "alpha": "aero/alpha-rad", "beta": "aero/beta-rad", "vt": "velocities/vt-fps", "epa": "position/epa-rad",
             "aero_drag": "forces/fwx-aero-lbs", "air_mass": TOTAL_AIR_MASS,
             "p": "velocities/p-rad_sec", "q": "velocities/q-rad_sec", "r": "velocities/r-rad_sec",
+            "qdot": "accelerations/qdot-rad_sec2", "rdot": "accelerations/rdot-rad_sec2",
             "latitude_gc": "position/lat-gc-rad", "radius": "position/radius-to-vehicle-ft",
             **{f"magnitude_{k}": f"{force}/{MAGNITUDE}" for k, force in enumerate(FORCES)},
             **{f"external_{axis}": f"forces/fb{axis}-external-lbs" for axis in "xyz"},
@@ -934,6 +936,9 @@ class _Simulation:
                 self.next_record_s = now + record_interval
                 if now > self.max_time_s:
                     return Status.TIME_LIMIT
+                if not math.isfinite(self.read.altitude()):
+                    self.detail = f"no number from t = {now:.1f} s"
+                    return Status.DIVERGED
                 self.write.other_along_path(self._other_along_path())
                 self.next_step_s = now
             if now >= self.next_step_s - 1e-9:
@@ -992,8 +997,9 @@ class _Simulation:
         if ground_approach_s(read.height(), read.v_down()) == 0.0:
             return self.script_dt
         rate = math.sqrt(read.p() ** 2 + read.q() ** 2 + read.r() ** 2)
+        frequency = attitude_frequency(read.alpha(), read.beta(), read.qdot(), read.rdot())
         return fitted_step(self.script_dt, self._air_velocity()[3], read.magnitude_0() + read.aero_drag(),
-                           self.body_mass + read.air_mass(), rate)
+                           self.body_mass + read.air_mass(), rate, frequency)
 
     def _busy_step(self, now):
         """The coming busy step [s]: the inflations' (:meth:`~jsbchute.coupling.parachute.Parachute.step_wanted`),
@@ -1424,4 +1430,5 @@ _ADVICE = {
     Status.INVALID_CANOPY: "check the parachute properties the script sets",
     Status.INVALID_COMMAND: "set a canopy's release-cmd only after its deploy-cmd",
     Status.SCRIPT_FAILED: "check the script's events: each property they set or test must be one the model declares",
+    Status.DIVERGED: "fly it with --fixed-step, or at a shorter run step (dt), and check the model",
 }

@@ -54,8 +54,8 @@ writes some 70; the file is laid out for that:
   made a seventh of the cost of loading a model), and a declared property
   without a ``value`` is 0 without a number to read (a regular expression each).
 
-Run ``python -m jsbchute.coupling.reactions > systems/parachute-reactions.xml``
-after changing this module; a test checks that the file is what it writes.
+Run ``python -m jsbchute.coupling.reactions`` in the JSBSim root after changing this
+module: it writes every file of :data:`REACTIONS_FILES`; a test checks each is what it writes.
 
 References
 ----------

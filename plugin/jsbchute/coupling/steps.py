@@ -15,9 +15,13 @@ descent - the step is fitted to the motion (:func:`fitted_step`):
   integrator is stable for steps up to tau and errs by some (dt / tau)^3 / 2 of a
   step's change of speed;
 * at most :data:`MAX_ANGLE_PER_STEP_RAD` of rotation per step at the body's
-  present rate (a payload swinging or tumbling is integrated as finely as its
-  rotation needs, whatever its drag; the cargo boxes, free to turn, spin at
-  about 1 rad/s after an opening);
+  present rate, and :data:`MAX_ATTITUDE_PHASE_PER_STEP_RAD` of the phase of its
+  weathervaning at the frequency its aerodynamic stiffness gives,
+  omega_n^2 = |qdot| / |alpha| (or |rdot| / |beta|):
+  a payload swinging or tumbling is integrated as finely as its rotation needs,
+  whatever its drag (the cargo boxes, free to turn, spin at about 1 rad/s after
+  an opening; a retarded store's nose-forward stability, flown at the descent's
+  step, would swing it ever wider until its state is no number);
 * at most :data:`MAX_FITTED_STEP_S`, so that turbulence, whose Dryden filters
   JSBSim discretises at the step, is still sampled well above the gusts'
   frequencies (V / L, below 0.2 Hz for a load descending at 30 ft/s, 150 ft or more
@@ -37,6 +41,13 @@ Ground contact comes at the script's step: the step returns to it
 import math
 
 DRAG_STEP_FRACTION = 1.0 / 3.0
+#: The smallest angle [rad] an attitude frequency is estimated over (:func:`attitude_frequency`).
+MIN_ANGLE_RAD = 0.01
+#: At most this phase of the attitude's oscillation per step [rad]: JSBSim's Adams-Bashforth
+#: integrators amplify a lightly damped oscillation at a longer step (the mk82 retarded from 20,000 ft,
+#: omega_n about 1.6 rad/s, tumbled to no number at 0.2 rad per step and flies as at the script's
+#: step at this).
+MAX_ATTITUDE_PHASE_PER_STEP_RAD = 0.03
 MAX_ANGLE_PER_STEP_RAD = 0.2
 MAX_FITTED_STEP_S = 0.2
 #: A fitted step below MAX_FITTED_STEP_S is chosen again after this many steps (the transient decays, the
@@ -75,7 +86,7 @@ def drag_time_constant(speed_fps, drag_lbs, mass_slugs):
     return mass_slugs * speed_fps / (2.0 * drag) if drag > 0.0 else math.inf
 
 
-def fitted_step(script_dt, speed_fps, drag_lbs, mass_slugs, body_rate_rad_s):
+def fitted_step(script_dt, speed_fps, drag_lbs, mass_slugs, body_rate_rad_s, attitude_frequency_rad_s=0.0):
     """The step [s] for a stretch of flight with nothing deploying or inflating.
 
     Parameters
@@ -90,13 +101,17 @@ def fitted_step(script_dt, speed_fps, drag_lbs, mass_slugs, body_rate_rad_s):
         The body's mass and the air masses moving with it [slug].
     body_rate_rad_s : float
         The body's angular rate |omega| [rad/s].
+    attitude_frequency_rad_s : float
+        The natural frequency of its attitude's oscillation omega_n [rad/s]
+        (:func:`attitude_frequency`), 0 for none.
 
     Returns
     -------
     float
         ``DRAG_STEP_FRACTION`` of :func:`drag_time_constant`, at most
-        ``MAX_ANGLE_PER_STEP_RAD / body_rate_rad_s`` and ``MAX_FITTED_STEP_S``,
-        at least ``script_dt``.
+        ``MAX_ANGLE_PER_STEP_RAD`` over the body rate,
+        ``MAX_ATTITUDE_PHASE_PER_STEP_RAD`` over the attitude frequency and
+        ``MAX_FITTED_STEP_S``; at least ``script_dt``.
 
     Examples
     --------
@@ -110,7 +125,38 @@ def fitted_step(script_dt, speed_fps, drag_lbs, mass_slugs, body_rate_rad_s):
     step = min(MAX_FITTED_STEP_S, DRAG_STEP_FRACTION * drag_time_constant(speed_fps, drag_lbs, mass_slugs))
     if body_rate_rad_s > 0.0:
         step = min(step, MAX_ANGLE_PER_STEP_RAD / body_rate_rad_s)
+    if attitude_frequency_rad_s > 0.0:
+        step = min(step, MAX_ATTITUDE_PHASE_PER_STEP_RAD / attitude_frequency_rad_s)
     return max(script_dt, step)
+
+
+def attitude_frequency(alpha_rad, beta_rad, qdot_rad_s2, rdot_rad_s2):
+    """An estimate of a body's weathervaning frequency omega_n [rad/s] from its present state.
+
+    An aerodynamically stiff body pitches back at qdot = -omega_n^2 alpha (yaws at
+    rdot = -omega_n^2 beta): omega_n^2 is taken as the larger of |qdot| / |alpha|
+    and |rdot| / |beta|, each angle at least :data:`MIN_ANGLE_RAD` (near trim, a
+    small angle gives a high estimate: a shorter step, the safe side).
+
+    Parameters
+    ----------
+    alpha_rad, beta_rad : float
+        Angles of attack and of sideslip [rad].
+    qdot_rad_s2, rdot_rad_s2 : float
+        Pitch and yaw accelerations [rad/s^2].
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(attitude_frequency(0.05, 0.0, -1.8, 0.0), 3)
+    6.0
+    """
+    pitch = abs(qdot_rad_s2) / max(abs(alpha_rad), MIN_ANGLE_RAD)
+    yaw = abs(rdot_rad_s2) / max(abs(beta_rad), MIN_ANGLE_RAD)
+    return math.sqrt(max(pitch, yaw))
 
 
 def ground_approach_s(height_ft, descent_rate_fps):

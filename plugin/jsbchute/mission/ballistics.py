@@ -19,7 +19,7 @@ travel = (ET + DQ) x ground speed; drift = ballistic wind x time of fall.
 Here each entry is measured on one still-air JSBSim drop of the scenario's load,
 from the scenario's deployment, in the scenario's air (a sounding's, or the
 standard atmosphere): the load is stabilised at the first step of its steady
-descent (its acceleration within 0.1 g of none, as the drop's ``descending``
+descent (its acceleration within 0.2 g of none, as the drop's ``descending``
 phase begins); RF is the mean descent rate from there to the ground; DQ is the
 landing's distance along the track from the exit over the ground speed (the
 true airspeed, in still air). The drops release each load where it exits: the
