@@ -115,6 +115,9 @@ from .reactions import (
     RELEASE_CONSTANTS,
     RISER,
     TOTAL_AIR_MASS,
+    WIND,
+    WIND_ALTITUDE,
+    WIND_FOLLOWS,
 )
 from .scripts import drop_script, jsbsim_root, release_initialization, script_root
 from .steps import MAX_FITTED_STEP_S, STEP_REVIEW_STEPS, attitude_frequency, fitted_step, ground_approach_s
@@ -133,8 +136,8 @@ COARSE_RECORD_INTERVAL_S = 0.5
 DESCENT_RECORD_INTERVAL_S = 1.0
 #: A wind profile (and a measured air) is written to JSBSim every WIND_UPDATE_FT of descent (at
 #: least every WIND_INTERVAL_S, at most every COARSE_RECORD_INTERVAL_S; every WIND_INTERVAL_S
-#: with ``fixed_step``), each time for the altitude halfway to the next: the wind held over an
-#: interval is the mean of a profile linear across it.
+#: with ``fixed_step``): the wind where the load is and the profile's gradient to where it will be
+#: at the next write, which JSBSim follows at every step (the reactions file's wind functions).
 WIND_INTERVAL_S = 0.1
 WIND_UPDATE_FT = 25.0
 #: The quiet loop looks for ground contact at every step of a chunk that could reach the ground
@@ -669,6 +672,8 @@ class _Simulation:
             "wind_north": "atmosphere/wind-north-fps", "wind_east": "atmosphere/wind-east-fps",
             "other_along_path": OTHER_ALONG_PATH, "distance_wanted": DISTANCE_WANTED,
         }, "set_double_value")
+        self.wind_profile = tuple(manager.get_node(name).set_double_value for name in (
+            WIND_ALTITUDE, *WIND["north"], *WIND["east"], WIND_FOLLOWS)) if manager.hasNode(WIND_FOLLOWS) else None
         self.write_legacy_distance = (manager.get_node(LEGACY_AIRCRAFT_DISTANCE).set_double_value
                                       if manager.hasNode(LEGACY_AIRCRAFT_DISTANCE) else None)
         self.other_reactions = bool(_other_reactions(fdm))
@@ -1039,8 +1044,9 @@ class _Simulation:
     def _write_wind(self, now):
         """The wind profile's wind and the measured air, for the time until the next update.
 
-        The wind at the altitude the load will pass halfway to the next update (JSBSim holds it
-        until then), the air where the load is (JSBSim carries it on with its lapse rates): every
+        The wind where the load is and the profile's secant to where it will be at the next
+        update, which JSBSim follows at every step (with a reactions file of before that, the wind
+        halfway, held), the air where the load is (JSBSim carries it on with its lapse rates): every
         :data:`WIND_UPDATE_FT` of descent, at least every :data:`WIND_INTERVAL_S` and at most every
         :data:`COARSE_RECORD_INTERVAL_S`; every :data:`WIND_INTERVAL_S` with ``fixed_step``.
         """
@@ -1048,14 +1054,26 @@ class _Simulation:
         interval = WIND_INTERVAL_S
         if not self.fixed_step:
             interval = min(COARSE_RECORD_INTERVAL_S, max(WIND_INTERVAL_S, WIND_UPDATE_FT / max(abs(read.v_down()), 1.0)))
-        halfway = read.altitude() - 0.5 * interval * read.v_down()
-        if self.wind is not None:
-            north, east = self.wind(halfway)
+        altitude = read.altitude()
+        if self.wind is not None and self.wind_profile is None:
+            # A reactions file of before the profile's following: the wind halfway, held.
+            north, east = self.wind(altitude - 0.5 * interval * read.v_down())
             self.write.wind_north(north)
             self.write.wind_east(east)
+        elif self.wind is not None:
+            # JSBSim follows the profile's secant to the altitude of the next update from here on.
+            coming = altitude - interval * read.v_down()
+            now_north, now_east = self.wind(altitude)
+            north, east = self.wind(coming) if abs(coming - altitude) > 1e-6 else (now_north, now_east)
+            rise = coming - altitude if abs(coming - altitude) > 1e-6 else 1.0
+            self.write.wind_north(now_north)
+            self.write.wind_east(now_east)
+            for write, value in zip(self.wind_profile, (altitude, now_north, (north - now_north) / rise, now_east,
+                                                         (east - now_east) / rise, 1.0)):
+                write(value)
         if self.air is not None:
             # JSBSim carries the air on with its own lapse rates from where it is set: at the load.
-            write_air(self.fdm, *self.air(read.altitude()))
+            write_air(self.fdm, *self.air(altitude))
         self.next_wind_s = now + interval
 
     # The canopies' events.

@@ -97,6 +97,13 @@ AIRCRAFT_DISTANCE = "parachutes/aircraft-distance-ft"
 #: The release that the static-line distance is measured from, written by jsbchute at the start.
 RELEASE_CONSTANTS = ("release/time-sec", "release/altitude-ft", "release/v-north-fps", "release/v-east-fps")
 OTHER_ALONG_PATH = "parachutes/other-force-along-path-lbs"
+#: A wind profile followed by JSBSim between jsbchute's writes: while ``follows``, each step sets the
+#: wind to w + (dw/dh) (h' - h_0), h' the altitude the load will have at the next step (JSBSim's winds
+#: run before the reactions), from the wind w, its gradient dw/dh [ft/s per ft] and h_0 [ft] jsbchute
+#: writes: the wind changes along the profile's secant, never in steps of the held value.
+WIND_FOLLOWS = "parachutes/wind/follows"
+WIND_ALTITUDE = "parachutes/wind/altitude-ft"
+WIND = {axis: (f"parachutes/wind/{axis}-fps", f"parachutes/wind/{axis}-gradient-fps_ft") for axis in ("north", "east")}
 #: Computed once per step for the air-mass forces: whether an air mass acts, the air-relative
 #: path's direction cosines (north, east, down: sin(gamma)) and m_air M_b g / (M_b + m_air) [lb].
 AIR_MASS_ACTS = "parachutes/air-mass-acts"
@@ -306,6 +313,8 @@ def reactions_xml(slots=SLOTS):
                  *(f"parachutes/{name}" for name in RELEASE_CONSTANTS)):
         _declare(root, name)
     _declare(root, AIR_MASS_ACTS)
+    for name in (WIND_FOLLOWS, WIND_ALTITUDE, *(name for pair in WIND.values() for name in pair)):
+        _declare(root, name)
     _declare(root, DISTANCE_WANTED, 1.0)
     for name in RISER.values():
         if name != RISER["force-lbs"]:
@@ -328,6 +337,13 @@ def reactions_xml(slots=SLOTS):
                        _op("product", release["release/v-east-fps"], since)), 2.0),
         _op("pow", _op("difference", _p("position/h-sl-ft"), release["release/altitude-ft"]), 2.0)), 0.5),
         _p(AIRCRAFT_DISTANCE))))
+    # The wind profile along its secant, at the altitude of the next step.
+    coming = _op("difference", _op("sum", _p("position/h-sl-ft"), _op("product", _p("velocities/h-dot-fps"),
+                                                                      _p("simulation/dt"))), _p(WIND_ALTITUDE))
+    for axis, (wind, gradient) in WIND.items():
+        target = f"atmosphere/wind-{axis}-fps"
+        root.append(_function(target, _op("ifthen", _p(WIND_FOLLOWS),
+                                          _op("sum", _p(wind), _op("product", _p(gradient), coming)), _p(target))))
 
     # The riser force of this step's state, after the forces (type "post": JSBSim runs these once it has summed
     # them, so that forces/fb*-external-lbs and -aero-lbs are both this step's), and its peak and when, while tracked.
