@@ -109,13 +109,20 @@ def test_the_retarded_store_does_not_tumble(retarded_mk82, step):
 HIGH_RELEASE_LANDING_FT = 2.0
 
 
-def test_a_stiff_store_released_high_lands_where_the_fixed_step_lands_it(retarded_mk82, tmp_path):
+@pytest.fixture
+def high_release(retarded_mk82, tmp_path):
+    """The retarded mk82's root and a run script releasing it at 20,000 ft and 600 ft/s."""
     result, _ = retarded_mk82[SCRIPT_STEP_S]
     root = Path(result.summary.script).parents[1]
     (root / "aircraft" / "mk82" / "high-release.xml").write_text(release_initialization(20000.0, 600.0))
     script = tmp_path / "high.xml"
     script.write_text(Path(result.summary.script).read_text().replace('initialize="release"', 'initialize="high-release"')
                       .replace('end="120"', 'end="1500"'))
+    return root, script
+
+
+def test_a_stiff_store_released_high_lands_where_the_fixed_step_lands_it(high_release):
+    root, script = high_release
     fixed, default = (Drop(script, root=root, fixed_step=fixed_step).run() for fixed_step in (True, False))
     assert np.isfinite(default.history["altitude_ft"]).all()
     miss = math.hypot(default.summary.landing_north_ft - fixed.summary.landing_north_ft,
@@ -123,17 +130,12 @@ def test_a_stiff_store_released_high_lands_where_the_fixed_step_lands_it(retarde
     assert miss < HIGH_RELEASE_LANDING_FT, f"lands {miss:.2f} ft from the fixed step's landing point"
 
 
-def test_a_state_that_diverges_is_one_error_not_a_history_of_empty_cells(retarded_mk82, tmp_path, monkeypatch):
+def test_a_state_that_diverges_is_one_error_not_a_history_of_empty_cells(high_release, monkeypatch):
     """With the attitude's bound lifted, the same drop swings to no number: the drop stops there, saying so."""
     from jsbchute import DropError
     from jsbchute.coupling import steps
 
     monkeypatch.setattr(steps, "MAX_ATTITUDE_PHASE_PER_STEP_RAD", 30.0)
-    result, _ = retarded_mk82[SCRIPT_STEP_S]
-    root = Path(result.summary.script).parents[1]
-    (root / "aircraft" / "mk82" / "high-release.xml").write_text(release_initialization(20000.0, 600.0))
-    script = tmp_path / "high.xml"
-    script.write_text(Path(result.summary.script).read_text().replace('initialize="release"', 'initialize="high-release"')
-                      .replace('end="120"', 'end="1500"'))
+    root, script = high_release
     with pytest.raises(DropError, match=r"the state diverged \(no number from t = [\d.]+ s\); fly it with --fixed-step"):
         Drop(script, root=root).run()
