@@ -120,7 +120,14 @@ from .reactions import (
     WIND_FOLLOWS,
 )
 from .scripts import drop_script, jsbsim_root, release_initialization, script_root
-from .steps import MAX_FITTED_STEP_S, STEP_REVIEW_STEPS, attitude_frequency, fitted_step, ground_approach_s
+from .steps import (
+    MAX_FITTED_STEP_S,
+    STEP_REVIEW_STEPS,
+    attitude_frequency,
+    could_reach_ground,
+    fitted_step,
+    ground_approach_s,
+)
 
 #: Columns of a drop's time history.
 HISTORY_COLUMNS = (
@@ -140,9 +147,6 @@ DESCENT_RECORD_INTERVAL_S = 1.0
 #: at the next write, which JSBSim follows at every step (the reactions file's wind functions).
 WIND_INTERVAL_S = 0.1
 WIND_UPDATE_FT = 25.0
-#: The quiet loop looks for ground contact at every step of a chunk that could reach the ground
-#: (:meth:`_Simulation._could_reach_ground`): within twice its fall and this [ft].
-GROUND_MARGIN_FT = 10.0
 #: After full inflation every step is recorded until the transient has settled: the
 #: acceleration within this many g of the steady descent's (none).
 SETTLED_ACCELERATION_G = 0.2
@@ -885,7 +889,7 @@ class _Simulation:
     def _look(self, now):
         """A busy or coasting state at ``now``: its row (every step, or when one is due) or its force's share of
         the peaks, then the time limit and the ground; the Status when the drop ends here."""
-        if self.every_step or now >= self.next_record_s - 1e-9:
+        if self.every_step or now >= self.next_record_s - TIME_TOLERANCE_S:
             self._record()
             self.next_record_s = now + COARSE_RECORD_INTERVAL_S
         else:
@@ -936,7 +940,7 @@ class _Simulation:
             now = time()
             if now >= disreef - TIME_TOLERANCE_S:
                 return None
-            if now >= self.next_record_s - 1e-9:
+            if now >= self.next_record_s - TIME_TOLERANCE_S:
                 self._record()
                 self.next_record_s = now + record_interval
                 if now > self.max_time_s:
@@ -946,14 +950,14 @@ class _Simulation:
                     return Status.DIVERGED
                 self.write.other_along_path(self._other_along_path())
                 self.next_step_s = now
-            if now >= self.next_step_s - 1e-9:
+            if now >= self.next_step_s - TIME_TOLERANCE_S:
                 self.fitted_dt = fitted = self._fitted_step()
                 read = self.read
                 # Chosen again at the ground approach, and after a few steps while the step is still growing.
                 self.next_step_s = (now + min(ground_approach_s(read.height(), read.v_down()),
                                               STEP_REVIEW_STEPS * fitted if fitted < MAX_FITTED_STEP_S else math.inf)
                                     if fitted > self.script_dt else math.inf)
-            if winds and now >= self.next_wind_s - 1e-9:
+            if winds and now >= self.next_wind_s - TIME_TOLERANCE_S:
                 self._write_wind(now)
             end = min(self.next_record_s, self.next_wind_s if winds else math.inf, disreef, self.next_step_s)
             steps = max(1, math.ceil((end - now) / self.fitted_dt - 1e-9))
@@ -969,7 +973,8 @@ class _Simulation:
             if on_ground() >= 0.5:
                 return self._landed()
             # The ground is looked for at every step only where the chunk could reach it.
-            near_ground = self._could_reach_ground(steps * self.dt)
+            read = self.read
+            near_ground = could_reach_ground(read.height(), read.v_down(), steps * self.dt)
             for _ in range(steps):
                 if near_ground and on_ground() >= 0.5:
                     return self._landed()
@@ -980,13 +985,6 @@ class _Simulation:
                 for commanded in watched:
                     if commanded():
                         return None
-
-    def _could_reach_ground(self, span_s):
-        """Whether the load could touch the ground within ``span_s`` [s]: twice the fall at its descent rate and
-        a g of acceleration, and :data:`GROUND_MARGIN_FT`, against its height."""
-        read = self.read
-        fall = abs(read.v_down()) * span_s + STANDARD_GRAVITY * span_s**2
-        return read.height() < 2.0 * fall + GROUND_MARGIN_FT
 
     def _next_disreef(self):
         """When the next reefed stage's cutters fire [s] (inf when none is waiting)."""
@@ -1031,7 +1029,7 @@ class _Simulation:
     def _update_air(self, now):
         """At a busy step: the wind profile's wind, the measured air and the along-path forces that a_t counts,
         every :data:`WIND_INTERVAL_S` (the forces at every step for a model with other external reactions)."""
-        if now >= self.next_wind_s - 1e-9:
+        if now >= self.next_wind_s - TIME_TOLERANCE_S:
             if self.wind is not None or self.air is not None:
                 self._write_wind(now)
             else:

@@ -18,8 +18,8 @@ before the forces, in order, each step) compute from these and the state
 * once, what the air-mass forces share: whether an air mass acts, the path's
   direction cosines, m_air M_b g / (M_b + m_air);
 * the normal force across the air-relative path, against the part of gravity
-  normal to it, as three forces along north, east and down (a force's direction
-  cannot follow a property): m_air M_b g / (M_b + m_air) times
+  normal to it, as three forces of fixed direction along north, east and down
+  (nothing to write per step for it): m_air M_b g / (M_b + m_air) times
   (sin(gamma) e_n, sin(gamma) e_e, -cos(gamma)^2), e the path's direction, which
   is the air mass's share of the acceleration across the path, m_air M_b g
   cos(gamma) / (M_b + m_air), along the unit normal, with no division on a

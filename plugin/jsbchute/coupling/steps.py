@@ -40,6 +40,8 @@ Ground contact comes at the script's step: the step returns to it
 
 import math
 
+from ..physics.atmosphere import STANDARD_GRAVITY
+
 DRAG_STEP_FRACTION = 1.0 / 3.0
 #: The smallest angle [rad] an attitude frequency is estimated over (:func:`attitude_frequency`).
 MIN_ANGLE_RAD = 0.01
@@ -53,6 +55,9 @@ MAX_FITTED_STEP_S = 0.2
 #: A fitted step below MAX_FITTED_STEP_S is chosen again after this many steps (the transient decays, the
 #: step grows).
 STEP_REVIEW_STEPS = 10
+#: Ground contact is looked for at every step of a stretch that could reach the ground
+#: (:func:`could_reach_ground`): within twice its fall and this [ft].
+GROUND_MARGIN_FT = 10.0
 #: The script's step again this long [s] before the ground at the present descent rate:
 #: a few fitted steps, so that the last steps before contact are the script's.
 GROUND_APPROACH_S = 0.5
@@ -182,3 +187,29 @@ def ground_approach_s(height_ft, descent_rate_fps):
     if descent_rate_fps <= 0.0:
         return math.inf
     return max(0.0, height_ft / descent_rate_fps - GROUND_APPROACH_S)
+
+
+def could_reach_ground(height_ft, descent_rate_fps, span_s):
+    """Whether a load could touch the ground within ``span_s`` [s]: twice its fall at its descent rate and a g
+    of acceleration, and :data:`GROUND_MARGIN_FT`, against its height.
+
+    Parameters
+    ----------
+    height_ft : float
+        Height above the ground [ft].
+    descent_rate_fps : float
+        Downward speed [ft/s] (its sign is ignored).
+    span_s : float
+        The stretch of flight [s].
+
+    Returns
+    -------
+    bool
+
+    Examples
+    --------
+    >>> could_reach_ground(1000.0, 30.0, 1.0), could_reach_ground(100.0, 30.0, 1.0)
+    (False, True)
+    """
+    fall = abs(descent_rate_fps) * span_s + STANDARD_GRAVITY * span_s**2
+    return height_ft < 2.0 * fall + GROUND_MARGIN_FT
