@@ -28,13 +28,14 @@ EXAMPLES = ROOT / "examples"
 LINDENBERG = EXAMPLES / "lindenberg-sounding-stick.toml"
 G12 = EXAMPLES / "g12-a22-carp.toml"
 #: JSBSim's density against the sounding's at every history row: the issue asks for 1 %; measured
-#: 1.7e-4 with the air written every 25 ft of descent, JSBSim's own lapse rates carrying it in between
-#: (4e-5 of it the two gas constants, JSBSim's 1716.56 and ours 1716.49 ft lbf / (slug R)).
+#: 4.4e-4 with the air written every 30 ft of descent at most (in the descent on its 1 s rows), JSBSim's own
+#: lapse rates carrying it in between (1.7e-4 at writes every 0.5 s; 4e-5 of it the two gas constants,
+#: JSBSim's 1716.56 and ours 1716.49 ft lbf / (slug R)).
 DENSITY_REQUIRED = 0.01
-DENSITY_MEASURED = 3e-4
+DENSITY_MEASURED = 5e-4
 #: A sounding of the standard atmosphere's temperature and pressure moves the CARP's drift by this
 #: at most [ft] (measured 0.003 ft: the log-pressure interpolation between its 500 ft levels, carried
-#: 25 ft between writes by JSBSim's lapse rates).
+#: up to 30 ft between writes by JSBSim's lapse rates).
 STANDARD_SOUNDING_DRIFT_FT = 0.01
 #: Identical loads of a still-air stick land one ground speed x interval apart within this [ft]
 #: (measured 0.003 ft: their snatch states are the same; what is left is the ellipsoid's curvature).

@@ -1,7 +1,8 @@
 """The air written to JSBSim: a wind profile and a measured atmosphere (a sounding's temperature and pressure).
 
 A wind profile (:class:`Air`) is written every :data:`WIND_UPDATE_FT` of descent (at least every
-:data:`WIND_INTERVAL_S`, at most every :data:`COARSE_INTERVAL_S`; every :data:`WIND_INTERVAL_S` with
+:data:`WIND_INTERVAL_S`, at most every :data:`COARSE_INTERVAL_S`, or in the fitted policy's stretches on its
+history rows, every row or a whole fraction of its interval; every :data:`WIND_INTERVAL_S` with
 ``fixed_step``): the wind where the load is and the profile's gradient to where it will be at the next
 write, which JSBSim follows at every step (the reactions file's wind functions).
 
@@ -28,10 +29,17 @@ Writing a bias also changes JSBSim's sea-level density
 must be taken over the standard sea-level density, not over that.
 """
 
+import math
+
+from .parachute import TIME_TOLERANCE_S
+
 #: The wind is written at least this often [s], and every this many feet of descent [ft] (at most every
-#: COARSE_INTERVAL_S, the coarse history's interval).
+#: COARSE_INTERVAL_S, the coarse history's interval, or on the fitted policy's rows). JSBSim follows the
+#: profile's secant between writes, exact within a segment of the profile; the distance bounds the secant's
+#: error across a profile's point and how far JSBSim's lapse rates carry a measured air (a G-12 descending
+#: at 28 ft/s is written every 1 s row).
 WIND_INTERVAL_S = 0.1
-WIND_UPDATE_FT = 25.0
+WIND_UPDATE_FT = 30.0
 COARSE_INTERVAL_S = 0.5
 #: Writes (each followed by a re-initialisation) that put the release state in the sounding's air:
 #: the first takes the bias from 0 to the sounding's, the next ones remove what the bias did to the pressure.
@@ -105,17 +113,26 @@ class Air:
         #: When the next write is due [s].
         self.next_s = probe.read.time()
 
-    def write(self, now):
+    def due(self, now, at_row=False):
+        """Whether a write is due at ``now`` [s]: its time has come, or ``at_row`` (a history row of the fitted
+        policy, on which the writes fall but with ``fixed_step``)."""
+        return self.follows and (now >= self.next_s - TIME_TOLERANCE_S or (at_row and not self.fixed_step))
+
+    def write(self, now, row_interval_s=None):
         """The wind profile's wind and the measured air at ``now`` [s], for the time until the next write.
 
         The wind where the load is and the profile's secant to where it will be at the next
         write, which JSBSim follows at every step (with a reactions file of before that, the wind
         halfway, held), the air where the load is (JSBSim carries it on with its lapse rates).
+        With ``row_interval_s`` [s] (the fitted policy's, writing on its rows) the next write is a whole
+        fraction of it away, so that it falls on a row and ends no stretch of steps of its own.
         """
         read = self.probe.read
         interval = WIND_INTERVAL_S
         if not self.fixed_step:
-            interval = min(COARSE_INTERVAL_S, max(WIND_INTERVAL_S, WIND_UPDATE_FT / max(abs(read.v_down()), 1.0)))
+            wanted = max(WIND_INTERVAL_S, WIND_UPDATE_FT / max(abs(read.v_down()), 1.0))
+            interval = (min(COARSE_INTERVAL_S, wanted) if row_interval_s is None
+                        else row_interval_s / math.ceil(row_interval_s / wanted - TIME_TOLERANCE_S))
         altitude = read.altitude()
         if self.wind is not None:
             self._write_wind(altitude, interval)

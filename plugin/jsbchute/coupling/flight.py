@@ -37,6 +37,7 @@ from .reactions import AIRCRAFT_DISTANCE, RELEASE_CONSTANTS
 from .record import Recorder
 from .result import Status
 from .swing import Swing
+from .waits import Waits, script_waits
 
 
 def one_line(text):
@@ -112,6 +113,8 @@ class Flight:
         self.time_limit = TimeLimit(self, options["max_time_s"])
         #: The canopies' events, fired in this order (a new event is one more here).
         self.events = [event for parachute in self.parachutes for event in canopy_events(self, parachute)]
+        #: The run script's events the stowed canopies wait for, as the fitted step sees them coming.
+        self.waits = Waits(self, script_waits(source))
         self.policies = {"every step": EveryStep(), "coast": Coast(), "fitted": Fitted()}
         self.inflation_bound = HeldBound()
         self.script_dt = self.dt = read.dt()

@@ -23,7 +23,7 @@ from .parachute import DEPLOYING, TIME_TOLERANCE_S
 from .reactions import RISER
 from .record import COARSE_RECORD_INTERVAL_S, DESCENT_RECORD_INTERVAL_S
 from .result import Status
-from .schedule import coast_chunk, fitted_chunk
+from .schedule import coast_chunk, fitted_chunk, grid_chunk
 from .steps import (
     MAX_FITTED_STEP_S,
     STEP_REVIEW_STEPS,
@@ -125,9 +125,11 @@ def motion_step(flight):
     number (a body rate past 1e154 rad/s squares to an overflow, a speed to a zero division), after which the
     look finds the state that is no number."""
     try:
-        return Fitted.step(flight)
+        step = Fitted.step(flight)
     except (ArithmeticError, ValueError):
         return flight.script_dt
+    # While a canopy is stowed, only the fitted policy's reviews see its run-script events coming.
+    return step if fits_step(flight) else flight.script_dt
 
 
 class HeldBound:
@@ -276,7 +278,8 @@ class Fitted:
     release-cmd, a state that is no number; the ground where a chunk could reach it); between chunks, a
     history row every :data:`~jsbchute.coupling.record.COARSE_RECORD_INTERVAL_S` (every
     :data:`~jsbchute.coupling.record.DESCENT_RECORD_INTERVAL_S` with nothing left to deploy or disreef), with
-    the time limit, the step and the along-path forces a_t counts; the wind and the measured air when due.
+    the time limit, the step and the along-path forces a_t counts; the wind and the measured air when due and at
+    every row (:meth:`~jsbchute.coupling.air.Air.due`: the writes fall on the rows).
     """
 
     def fly(self, flight):
@@ -293,7 +296,8 @@ class Fitted:
             now = time()
             if now >= event_s - TIME_TOLERANCE_S:
                 return None
-            if now >= recorder.next_s - TIME_TOLERANCE_S:
+            row = now >= recorder.next_s - TIME_TOLERANCE_S
+            if row:
                 recorder.record()
                 recorder.next_s = now + interval
                 if flight.time_limit.due(now):
@@ -304,10 +308,12 @@ class Fitted:
                 review_s = now
             if now >= review_s - TIME_TOLERANCE_S:
                 step, review_s = self._review(flight, now)
-            if air.follows and now >= air.next_s - TIME_TOLERANCE_S:
-                air.write(now)
+            if air.due(now, at_row=row):
+                air.write(now, interval)
             end = min(recorder.next_s, air.next_s if air.follows else math.inf, event_s, review_s)
-            steps, dt = fitted_chunk(now, end, event_s, step, flight.script_dt)
+            # A stowed canopy's run-script events fire on the script's time grid (schedule.grid_chunk).
+            steps, dt = (grid_chunk if flight.any_stowed() else fitted_chunk)(now, end, event_s, step,
+                                                                             flight.script_dt)
             flight.set_step(dt)
             if on_ground() >= 0.5:
                 return flight.ground.fire(now)
@@ -335,19 +341,22 @@ class Fitted:
         if step <= flight.script_dt:
             return step, math.inf
         read = flight.probe.read
-        return step, now + min(ground_approach_s(read.height(), read.v_down()),
+        return step, now + min(ground_approach_s(read.height(), read.v_down()), _wait_bound_s(flight, now),
                                STEP_REVIEW_STEPS * step if step < MAX_FITTED_STEP_S else math.inf)
 
     @staticmethod
     def step(flight):
         """The step [s] with nothing deploying or inflating: :func:`~jsbchute.coupling.steps.fitted_step` of
-        the present state, or the script's with ``fixed_step``, while a canopy is stowed (its run-script
-        events, at an altitude or a speed, must fire where they would) and in the ground approach."""
+        the present state, no longer than the stowed canopies' run-script events allow
+        (:class:`~jsbchute.coupling.waits.Waits`: the script's near one, or throughout where one cannot be
+        seen coming), and the script's with ``fixed_step``, while a canopy deploys and in the ground
+        approach."""
         # Looked at whatever the step: a swing that has died out stops the pendulum (coupling/swing.py).
         swing_limit = flight.swing.step_limit_s()
-        if not fits_step(flight):
-            return flight.script_dt
         read = flight.probe.read
+        wait = _wait_bound_s(flight, read.time())
+        if flight.fixed_step or wait <= flight.script_dt or any(p.state is DEPLOYING for p in flight.parachutes):
+            return flight.script_dt
         # Within the tolerance of the approach it is here: a review due sooner would come at no later time
         # (now + 1e-15 is now) and the chunk to it have no length, and the loop would not advance.
         if ground_approach_s(read.height(), read.v_down()) <= TIME_TOLERANCE_S:
@@ -359,4 +368,10 @@ class Fitted:
         drag = swing.tension_lbs() if swing.active else read.magnitude_0()
         step = fitted_step(flight.script_dt, flight.probe.air_velocity()[3], drag + read.aero_drag(),
                            flight.body_mass + read.air_mass(), rate, frequency)
-        return max(flight.script_dt, min(step, swing_limit))
+        return max(flight.script_dt, min(step, swing_limit, wait))
+
+
+def _wait_bound_s(flight, now):
+    """The stowed canopies' events' bound on the step from ``now`` [s] (:meth:`~jsbchute.coupling.waits.Waits.
+    step_bound_s`), inf with none stowed."""
+    return flight.waits.step_bound_s(now) if flight.any_stowed() else math.inf

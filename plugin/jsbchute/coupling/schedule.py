@@ -39,6 +39,33 @@ def fitted_chunk(now, end, event_s, step, script_dt):
     return steps, step
 
 
+def grid_chunk(now, end, event_s, step, script_dt):
+    """The steps to about ``end`` [s] from ``now`` [s] while a canopy is stowed: (their number, their length [s]).
+
+    One length, a whole number of the script's steps no longer than ``step`` [s], to the nearest of ``end`` (at
+    least one step) but never past ``event_s``: the flight stays on the script's time grid, where its events
+    fire as at the fixed step, and the steps do not alternate (JSBSim's Adams-Bashforth integrator keeps its
+    equal-step coefficients; a free fall stepped 0.05, 0.0083, 0.05 s... to its deployment height reached it
+    0.025 s after the fixed step's). For a step shorter than two of the script's, or a timed event nearer than
+    one such step, the script's step, as :func:`fitted_chunk` takes it.
+
+    Examples
+    --------
+    >>> grid_chunk(0.0, 0.5, math.inf, 0.05, 0.01)
+    (10, 0.05)
+    >>> grid_chunk(0.0, 0.5, 0.12, 0.05, 0.01)
+    (2, 0.05)
+    >>> grid_chunk(0.0, 1e-7, math.inf, 0.05, 0.01)
+    (1, 0.05)
+    """
+    whole = math.floor(step / script_dt + 1e-9)
+    to_event = math.floor((event_s - now) / script_dt + 1e-9) if event_s < math.inf else math.inf
+    if whole < 2 or to_event < whole:
+        return fitted_chunk(now, end, event_s, script_dt, script_dt)
+    dt = whole * script_dt
+    return max(1, min(round((end - now) / dt), to_event // whole)), dt
+
+
 def coast_chunk(now, end, step):
     """Whole steps of ``step`` [s] from ``now`` to ``end`` [s], at least one (a busy step never overshoots its
     stops: :meth:`~jsbchute.coupling.flight.Flight.busy_step` lands on them)."""

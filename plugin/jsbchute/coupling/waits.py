@@ -1,0 +1,185 @@
+"""The run script's events a stowed canopy waits for, seen coming: how long a step may be until one could fire.
+
+JSBSim tests a run script's event conditions at the start of every step, so an event whose condition comes
+true during a long step fires late. While a canopy is stowed the drop therefore flies the script's step, but
+where it waits for a height only: a main under a drogue, deployed (and the drogue cut away) as the load
+passes a height, for minutes of descent. Where every event of the script is a threshold on a time, a height
+or the static line's distance from the aircraft, combined by AND (:func:`script_waits`), every canopy is
+deployed by one, and the events still to come wait for a height, the fitted step is flown, no longer than
+half the time :meth:`Waits.step_bound_s` finds before the first height could be reached (twice the worst
+fall at the present descent rate and 2 g, :func:`approach_time`) nor :data:`MAX_STOWED_STEP_S`; the steps
+shrink as the height nears, the script's again within two of its steps of it, and they are whole numbers of
+the script's steps (:func:`~jsbchute.coupling.schedule.grid_chunk`), so that the events fire where they do
+with ``fixed_step``.
+
+A time or a distance from the aircraft waited for keeps the script's step: such events come within seconds
+of the release, and the fitted free flight before them moved a retarded mk82 released at 600 ft/s to land
+2.1 ft from the fixed step's (its deployment at the same step).
+"""
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+
+from ..physics.atmosphere import STANDARD_GRAVITY
+from .contract import DEPLOY, LEGACY_AIRCRAFT_DISTANCE, RELEASE
+from .parachute import RELEASED, STOWED, TIME_TOLERANCE_S
+from .reactions import AIRCRAFT_DISTANCE
+
+#: While a canopy is stowed the step is at most this [s]. Under a drogue the descent is long and fast, and
+#: the fitted step's error there is first order in the step: a22-halo's landing moved 2.03 ft from the fixed
+#: step's at the descent's 0.17 s chunks, 1.28 ft at 0.1 s, 0.37 ft at 0.05 s; it comes from the drogue's
+#: pendulum, stepped at the descent's step while it swings less than swing.RESOLVED_SWING_RAD (with the
+#: pendulum's phase bound at every amplitude, 0.011 ft at the descent's step).
+MAX_STOWED_STEP_S = 0.05
+#: The properties whose approach a drop bounds, by kind.
+KINDS = {"simulation/sim-time-sec": "time", "position/h-agl-ft": "height", "position/h-sl-ft": "height",
+         AIRCRAFT_DISTANCE: "distance", LEGACY_AIRCRAFT_DISTANCE: "distance"}
+#: JSBSim's comparison operators (FGCondition): True for a threshold approached from below.
+RISING = {"ge": True, "gt": True, ">=": True, ">": True, "le": False, "lt": False, "<=": False, "<": False}
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """A line of an event's condition, ``name`` rising to (or falling to) ``value``."""
+
+    kind: str
+    name: str
+    value: float
+    rising: bool
+
+
+@dataclass(frozen=True)
+class Wait:
+    """An event of the run script: the properties it sets, those it sets at 0.5 or more (a command given), the
+    thresholds of its condition (all must hold: JSBSim's default logic), and its delay [s]; ``bounded`` is
+    whether every line is a threshold."""
+
+    sets: frozenset
+    commands: frozenset
+    thresholds: tuple
+    delay_s: float
+    bounded: bool
+
+
+def approach_time(gap, rate, acceleration):
+    """The time [s] before twice the worst progress, at ``rate`` and ``acceleration`` (their signs ignored),
+    covers ``gap``: tau with 2 (|rate| tau + |acceleration| tau^2 / 2) = gap; 0 for a gap closed.
+
+    Examples
+    --------
+    >>> approach_time(15.0, 0.0, 32.174) > 0.68, approach_time(-1.0, 5.0, 32.174)
+    (True, 0.0)
+    """
+    if gap <= 0.0:
+        return 0.0
+    rate, acceleration = abs(rate), abs(acceleration)
+    if acceleration == 0.0:
+        return gap / (2.0 * rate) if rate > 0.0 else math.inf
+    return (math.sqrt(rate * rate + acceleration * gap) - rate) / acceleration
+
+
+def script_waits(source):
+    """The events of a run script as :class:`Wait` s, or None where one cannot be seen coming.
+
+    None when the script cannot be read, or has an event that is continuous, that has a condition JSBSim
+    combines otherwise than by AND or nests, or that has no line :data:`KINDS` knows (its firing could not
+    be told from the state).
+
+    Returns
+    -------
+    tuple of Wait or None
+    """
+    try:
+        root = ET.parse(source).getroot()
+    except (OSError, ET.ParseError, TypeError):
+        return None
+    waits = []
+    for event in root.iter("event"):
+        condition = event.find("condition")
+        if (event.get("continuous", "").lower() == "true" or condition is None or len(condition)
+                or condition.get("logic", "AND").upper() != "AND"):
+            return None
+        thresholds, lines = [], [line.split() for line in (condition.text or "").splitlines() if line.strip()]
+        for line in lines:
+            threshold = _threshold(line)
+            if threshold is not None:
+                thresholds.append(threshold)
+        if not thresholds:
+            return None
+        sets = [(s.get("name"), _number(s.get("value"))) for s in event.iter("set")]
+        delay = event.find("delay")
+        waits.append(Wait(frozenset(name for name, _ in sets), frozenset(name for name, value in sets if value >= 0.5),
+                          tuple(thresholds), _number(delay.text if delay is not None else "0"),
+                          len(thresholds) == len(lines)))
+    return tuple(waits)
+
+
+def _number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def _threshold(line):
+    """A line ``PROPERTY OP NUMBER`` on a property of :data:`KINDS` as a Threshold, else None."""
+    if len(line) != 3 or line[0] not in KINDS or line[1] not in RISING or math.isnan(_number(line[2])):
+        return None
+    return Threshold(KINDS[line[0]], line[0], float(line[2]), RISING[line[1]])
+
+
+class Waits:
+    """A drop's run-script events as the stowed canopies wait for them (see the module)."""
+
+    def __init__(self, flight, waits):
+        self.flight = flight
+        # The commands whose events are done once their canopy has moved on.
+        self._deploys = {p.system.property(DEPLOY): p for p in flight.parachutes}
+        self._releases = {p.system.property(RELEASE): p for p in flight.parachutes}
+        commanded = set().union(*(wait.commands for wait in waits)) if waits is not None else set()
+        # A canopy no event of the script deploys may be deployed by its model's own systems, unseen.
+        self.waits = waits if set(self._deploys) <= commanded else None
+
+    def step_bound_s(self, now):
+        """The longest step [s] from ``now`` [s] at which no pending event can fire late: half the time before
+        the first could be crossed, at most :data:`MAX_STOWED_STEP_S` (that when none is pending; 0 when an event cannot be seen coming, or a
+        canopy is deployed by no event of the script)."""
+        if self.waits is None:
+            return 0.0
+        tau = min((self._time_to(wait, now) for wait in self.waits if self._pending(wait, now)), default=math.inf)
+        return min(0.5 * tau, MAX_STOWED_STEP_S)
+
+    def _pending(self, wait, now):
+        """Whether ``wait`` may still fire: it deploys a stowed canopy or releases one that is not released, or
+        (setting anything else) its time has not passed; an event of other lines may fire at any time."""
+        for name in wait.commands:
+            if name in self._deploys and self._deploys[name].state is STOWED:
+                return True
+            if name in self._releases and self._releases[name].state is not RELEASED:
+                return True
+        if wait.sets <= set(self._deploys) | set(self._releases):
+            return False
+        timed = [t for t in wait.thresholds if t.kind == "time" and t.rising]
+        if not wait.bounded or len(timed) != len(wait.thresholds):
+            return True
+        # A timed event fires at the start of the first step from its time, whatever that step's length: done
+        # from then on; one with a delay, a script step after the time and the delay.
+        time = max(t.value for t in timed)
+        if wait.delay_s == 0.0:
+            return now < time - TIME_TOLERANCE_S
+        return now <= time + wait.delay_s + self.flight.script_dt
+
+    def _time_to(self, wait, now):
+        """When ``wait``'s condition could hold at the earliest, from ``now`` [s]: the last of its lines."""
+        return max(self._line_time(threshold, now) for threshold in wait.thresholds)
+
+    def _line_time(self, threshold, now):
+        """When the line could hold at the earliest [s from now]: a height's approach; 0 for any other line, whose
+        event is flown at the script's step while it waits (see the module)."""
+        if threshold.kind != "height":
+            return 0.0
+        read = self.flight.probe.read
+        value = read.height() if threshold.name == "position/h-agl-ft" else read.altitude()
+        gap = threshold.value - value if threshold.rising else value - threshold.value
+        return approach_time(gap, read.v_down(), 2.0 * STANDARD_GRAVITY)
