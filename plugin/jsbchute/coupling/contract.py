@@ -380,6 +380,23 @@ def ground_contact(fdm, source="the model"):
     return lambda: max(read() for read in readers)
 
 
+def contact_height(fdm):
+    """A reader of the lowest ground contact's height above the ground [ft]: JSBSim's ``AGL-ft`` of each contact
+    of :func:`ground_contact` (at the body's present attitude), the least of them.
+
+    Returns
+    -------
+    callable
+        ``reader()`` [ft]: the one contact's bound accessor when the model has one.
+    """
+    manager = fdm.get_property_manager()
+    names = [name[: -len("WOW")] + "AGL-ft" for name in CONTACT_WOW.findall(fdm.query_property_catalog("/WOW"))]
+    readers = tuple(manager.get_node(name).get_double_value for name in names)
+    if len(readers) == 1:
+        return readers[0]
+    return lambda: min(read() for read in readers)
+
+
 def model_file(fdm):
     """The model's XML file: ``aircraft/MODEL/MODEL.xml`` of the root JSBSim loaded it from."""
     folder = Path(fdm.get_full_aircraft_path())

@@ -31,6 +31,7 @@ from .steps import (
     could_reach_ground,
     fitted_step,
     ground_approach_s,
+    ground_approach_step_s,
 )
 
 #: While the system settles at the script's step in a drop kept for its summary, its acceleration is checked
@@ -128,8 +129,9 @@ def motion_step(flight):
         step = Fitted.step(flight)
     except (ArithmeticError, ValueError):
         return flight.script_dt
-    # While a canopy is stowed, only the fitted policy's reviews see its run-script events coming.
-    return step if fits_step(flight) else flight.script_dt
+    # While a canopy is stowed only the fitted policy's reviews see its run-script events coming, and only
+    # they follow the ground approach's shrinking steps.
+    return step if fits_step(flight) and _approach_s(flight) > TIME_TOLERANCE_S else flight.script_dt
 
 
 class HeldBound:
@@ -147,9 +149,8 @@ class HeldBound:
         inflations = tuple(p.inflation_start_s for p in flight.parachutes)
         if inflations != self._inflations or now >= self._review_s - TIME_TOLERANCE_S:
             self._inflations, self._bound_s = inflations, motion_step(flight)
-            read = flight.probe.read
             self._review_s = now + min(STEP_REVIEW_STEPS * min(wanted, self._bound_s), INFLATION_REVIEW_S,
-                                       ground_approach_s(read.height(), read.v_down()))
+                                       _approach_s(flight))
         return min(wanted, self._bound_s)
 
     def review_s(self, now):
@@ -340,8 +341,9 @@ class Fitted:
         step = Fitted.step(flight)
         if step <= flight.script_dt:
             return step, math.inf
-        read = flight.probe.read
-        return step, now + min(ground_approach_s(read.height(), read.v_down()), _wait_bound_s(flight, now),
+        # Within the ground approach the step shrinks at every step.
+        approach = _approach_s(flight)
+        return step, now + min(approach if approach > TIME_TOLERANCE_S else step, _wait_bound_s(flight, now),
                                STEP_REVIEW_STEPS * step if step < MAX_FITTED_STEP_S else math.inf)
 
     @staticmethod
@@ -349,17 +351,18 @@ class Fitted:
         """The step [s] with nothing deploying or inflating: :func:`~jsbchute.coupling.steps.fitted_step` of
         the present state, no longer than the stowed canopies' run-script events allow
         (:class:`~jsbchute.coupling.waits.Waits`: the script's near one, or throughout where one cannot be
-        seen coming), and the script's with ``fixed_step``, while a canopy deploys and in the ground
-        approach."""
+        seen coming) and than a third of the time to the ground within its approach
+        (:func:`~jsbchute.coupling.steps.ground_approach_step_s`), and the script's with ``fixed_step``, while
+        a canopy deploys and for the last two of its steps before the ground."""
         # Looked at whatever the step: a swing that has died out stops the pendulum (coupling/swing.py).
         swing_limit = flight.swing.step_limit_s()
         read = flight.probe.read
         wait = _wait_bound_s(flight, read.time())
         if flight.fixed_step or wait <= flight.script_dt or any(p.state is DEPLOYING for p in flight.parachutes):
             return flight.script_dt
-        # Within the tolerance of the approach it is here: a review due sooner would come at no later time
-        # (now + 1e-15 is now) and the chunk to it have no length, and the loop would not advance.
-        if ground_approach_s(read.height(), read.v_down()) <= TIME_TOLERANCE_S:
+        # The script's step for the last two of its steps before the lowest contact reaches the ground.
+        approach = ground_approach_step_s(read.contact_height(), read.v_down())
+        if approach < 2.0 * flight.script_dt:
             return flight.script_dt
         rate = math.sqrt(read.p() ** 2 + read.q() ** 2 + read.r() ** 2)
         frequency = attitude_frequency(read.alpha(), read.beta(), read.qdot(), read.rdot())
@@ -368,7 +371,14 @@ class Fitted:
         drag = swing.tension_lbs() if swing.active else read.magnitude_0()
         step = fitted_step(flight.script_dt, flight.probe.air_velocity()[3], drag + read.aero_drag(),
                            flight.body_mass + read.air_mass(), rate, frequency)
-        return max(flight.script_dt, min(step, swing_limit, wait))
+        return max(flight.script_dt, min(step, swing_limit, wait, approach))
+
+
+def _approach_s(flight):
+    """How long [s] until the ground approach (:func:`~jsbchute.coupling.steps.ground_approach_s` of the lowest
+    contact), 0 within it."""
+    read = flight.probe.read
+    return ground_approach_s(read.contact_height(), read.v_down())
 
 
 def _wait_bound_s(flight, now):

@@ -10,7 +10,7 @@ import re
 from types import SimpleNamespace
 
 from ..errors import InputError
-from .contract import ATTACH, LEGACY_AIRCRAFT_DISTANCE, ground_contact
+from .contract import ATTACH, LEGACY_AIRCRAFT_DISTANCE, contact_height, ground_contact
 from .reactions import (
     DISTANCE_WANTED,
     FORCES,
@@ -137,6 +137,7 @@ class Probe:
         self.read = nodes(fdm, READS, "get_double_value")
         # Any ground contact, BOGEY or STRUCTURE, each named by its type.
         self.read.on_ground = ground_contact(fdm)
+        self.read.contact_height = contact_height(fdm)
         self.write = nodes(fdm, WRITES, "set_double_value")
         self.magnitudes = tuple(getattr(self.read, f"magnitude_{k}") for k in range(len(FORCES)))
         #: The reactions file's wind profile (altitude, north and its gradient, east and its gradient, follows),

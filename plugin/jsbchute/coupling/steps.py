@@ -33,9 +33,14 @@ Within these bounds a stretch of steps is shortened to end exactly on its next
 event (a history row, a wind update, a reefing cutter), so that the wind and the
 timers change where they would at any step.
 
-Ground contact comes at the script's step: the step returns to it
-:data:`GROUND_APPROACH_S` before the ground at the present descent rate
-(:func:`ground_approach_s`).
+Ground contact comes at the script's step: :data:`GROUND_APPROACH_S` before the
+lowest contact reaches the ground at the present descent rate
+(:func:`ground_approach_s`) the steps shrink, each at most
+:data:`GROUND_APPROACH_FRACTION` of the time left (:func:`ground_approach_step_s`),
+to the script's for the last two of its steps: a handful of steps where the
+script's step over the whole approach took some 60, and none changing the step
+twenty-fold at once (JSBSim's Adams-Bashforth integrator keeps its equal-step
+coefficients).
 """
 
 import math
@@ -58,9 +63,10 @@ STEP_REVIEW_STEPS = 10
 #: Ground contact is looked for at every step of a stretch that could reach the ground
 #: (:func:`could_reach_ground`): within twice its fall and this [ft].
 GROUND_MARGIN_FT = 10.0
-#: The script's step again this long [s] before the ground at the present descent rate:
-#: a few fitted steps, so that the last steps before contact are the script's.
-GROUND_APPROACH_S = 0.5
+#: The ground approach begins this long [s] before the lowest contact reaches the ground at the present
+#: descent rate; within it a step is at most this part of the time left.
+GROUND_APPROACH_S = 0.6
+GROUND_APPROACH_FRACTION = 1.0 / 3.0
 
 
 def drag_time_constant(speed_fps, drag_lbs, mass_slugs):
@@ -187,6 +193,32 @@ def ground_approach_s(height_ft, descent_rate_fps):
     if descent_rate_fps <= 0.0:
         return math.inf
     return max(0.0, height_ft / descent_rate_fps - GROUND_APPROACH_S)
+
+
+def ground_approach_step_s(contact_height_ft, descent_rate_fps):
+    """The longest step [s] toward the ground: :data:`GROUND_APPROACH_FRACTION` of the time the lowest contact
+    takes to reach it at the present descent rate.
+
+    Parameters
+    ----------
+    contact_height_ft : float
+        The lowest contact's height above the ground [ft].
+    descent_rate_fps : float
+        Downward speed [ft/s].
+
+    Returns
+    -------
+    float
+        inf when not descending, 0 at the ground.
+
+    Examples
+    --------
+    >>> ground_approach_step_s(15.0, 30.0), ground_approach_step_s(-0.1, 30.0), ground_approach_step_s(5.0, -1.0)
+    (0.16666666666666666, 0.0, inf)
+    """
+    if descent_rate_fps <= 0.0:
+        return math.inf
+    return GROUND_APPROACH_FRACTION * max(0.0, contact_height_ft) / descent_rate_fps
 
 
 def could_reach_ground(height_ft, descent_rate_fps, span_s):
