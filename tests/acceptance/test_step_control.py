@@ -5,6 +5,7 @@ must change the landing point by at most 2 ft, the landing time by at most 0.1 s
 and every opening's peak force by at most 0.5 %.
 """
 
+import itertools
 import math
 
 import pytest
@@ -212,3 +213,32 @@ def test_a_reefed_stage_settles_at_the_scripts_step_until_its_cutters_fire():
     """Its state at the cutters sets the disreefed opening: flown as the fixed step flies it."""
     reefed, *_ = _settling_steps(Drop("scripts/g11-reefed-static-line.xml").run())
     assert len(reefed) > 100 and reefed.max() == pytest.approx(1 / 120, rel=1e-4)
+
+
+#: The ground approach of g12-a22 (the last 0.6 s before the lowest contact reaches the ground): at most this
+#: many steps (measured 12: 0.2, 0.13, 0.089, 0.059, 0.040, 0.026, 0.018 s, then the script's; the script's step
+#: over the last 0.5 s took some 60), the last ones the script's, and no step of a few microseconds in the
+#: descent (two stops of a stretch a hair apart once made one, 4e-5 s, before a step of 0.2 s).
+APPROACH_STEPS = 16
+SHORTEST_DESCENT_STEP_S = 1e-3
+
+
+def test_the_ground_approach_shrinks_the_step_to_the_scripts(monkeypatch):
+    import jsbsim
+
+    steps = []
+
+    class Traced(jsbsim.FGFDMExec):
+        def run(self):
+            steps.append((self.get_sim_time(), self.get_delta_t()))
+            return super().run()
+
+    monkeypatch.setattr(jsbsim, "FGFDMExec", Traced)
+    summary = Drop("scripts/g12-a22-static-line.xml").run(every_step=False).summary
+    script_dt = steps[0][1]
+    approach = [dt for time, dt in steps if time > summary.landing_time_s - 0.6]
+    assert len(approach) <= APPROACH_STEPS, f"{len(approach)} steps in the ground approach"
+    assert approach[-2:] == [script_dt, script_dt]
+    assert all(later <= earlier + 1e-12 for earlier, later in itertools.pairwise(approach))
+    descent = [dt for time, dt in steps if summary.snatch_time_s + summary.filling_time_s + 2.0 < time]
+    assert min(descent) > SHORTEST_DESCENT_STEP_S

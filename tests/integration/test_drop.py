@@ -375,3 +375,24 @@ def test_a_carp_like_drop_flies_from_a_folder_whose_name_xml_would_take_for_mark
     assert str(weird) in str(scratch.script)
     assert scratch.run().summary.to_dict() | {"script": None} == given.summary.to_dict() | {"script": None}
     assert given.status.value == "ok"
+
+
+@pytest.mark.jsbsim
+def test_a_models_checks_run_once_for_its_property_catalog(monkeypatch):
+    """A Monte Carlo's drops load one model: its contract is checked at the first, and again for another model."""
+    from jsbchute.coupling import contract
+
+    checked = []
+    original = contract._checked_canopies
+
+    def counted(fdm, source, said):
+        checked.append(Path(source).name)
+        return original(fdm, source, said)
+
+    monkeypatch.setattr(contract, "_checked_canopies", counted)
+    monkeypatch.setattr(contract, "_CHECKED", {})
+    canopies = [[stage["name"] for stage in Drop(script).run(stop_after_inflation=True).summary.stages]
+                for script in ("scripts/g12-a22-static-line.xml", "scripts/g12-a22-static-line.xml",
+                               "scripts/demo.xml")]
+    assert checked == ["g12-a22-static-line.xml", "demo.xml"]
+    assert canopies[0] == canopies[1] == canopies[2] == ["parachute"]

@@ -207,6 +207,10 @@ class CanopyFigures:
 def find_canopies(fdm, source, said=""):
     """The canopies a loaded model declares, legacy first, then named ones by name.
 
+    A model whose checks passed is not checked again: its canopies are kept by its whole property catalog
+    (every name the checks look up or for) and what JSBSim said loading it (a Monte Carlo's drops load one
+    model, which the checks cost 2.7 M instructions a drop).
+
     Parameters
     ----------
     fdm : jsbsim.FGFDMExec
@@ -222,6 +226,21 @@ def find_canopies(fdm, source, said=""):
         An InputError when the model has no canopy, two share a name, one lacks a property of the
         contract, or the reactions cannot apply them.
     """
+    key = (fdm.query_property_catalog(""), said)
+    if key not in _CHECKED:
+        if len(_CHECKED) >= CHECKED_MODELS:
+            _CHECKED.pop(next(iter(_CHECKED)))
+        _CHECKED[key] = tuple(_checked_canopies(fdm, source, said))
+    return list(_CHECKED[key])
+
+
+#: The models whose checks passed (:func:`find_canopies`), at most this many, the oldest dropped first.
+CHECKED_MODELS = 16
+_CHECKED = {}
+
+
+def _checked_canopies(fdm, source, said):
+    """:func:`find_canopies`'s checks and canopies."""
     twice = re.findall(rf"Property ({SYSTEMS}/[^/\s]+|{LEGACY})/\S+ is already defined", said)
     if twice:
         name = twice[0].rsplit("/", 1)[-1]

@@ -311,7 +311,12 @@ class Fitted:
                 step, review_s = self._review(flight, now)
             if air.due(now, at_row=row):
                 air.write(now, interval)
-            end = min(recorder.next_s, air.next_s if air.follows else math.inf, event_s, review_s)
+            stops = (recorder.next_s, air.next_s if air.follows else math.inf, review_s)
+            end = min(*stops, event_s)
+            if step > flight.script_dt:
+                # Stops closer than the script's step after the first are taken with it: no step of a few
+                # microseconds between them (JSBSim's integrator keeps its equal-step coefficients).
+                end = min(event_s, max((stop for stop in stops if stop < end + flight.script_dt), default=end))
             # A stowed canopy's run-script events fire on the script's time grid (schedule.grid_chunk).
             steps, dt = (grid_chunk if flight.any_stowed() else fitted_chunk)(now, end, event_s, step,
                                                                              flight.script_dt)
@@ -341,9 +346,9 @@ class Fitted:
         step = Fitted.step(flight)
         if step <= flight.script_dt:
             return step, math.inf
-        # Within the ground approach the step shrinks at every step.
+        # Within the ground approach (or a script's step from it) the step shrinks at every step.
         approach = _approach_s(flight)
-        return step, now + min(approach if approach > TIME_TOLERANCE_S else step, _wait_bound_s(flight, now),
+        return step, now + min(approach if approach > flight.script_dt else step, _wait_bound_s(flight, now),
                                STEP_REVIEW_STEPS * step if step < MAX_FITTED_STEP_S else math.inf)
 
     @staticmethod
