@@ -236,7 +236,7 @@ class Coast:
     def _chunk(self, flight, steps, watched):
         """Fly ``steps`` steps: True when all were flown, False when the ground or a watch stopped them,
         SCRIPT_ENDED when JSBSim did."""
-        read, run, on_ground, fdm = flight.probe.read, flight.fdm.run, flight.probe.read.on_ground, flight.fdm
+        read, run, on_ground = flight.probe.read, flight.fdm.run, flight.probe.read.on_ground
         near_ground = could_reach_ground(read.height(), read.v_down(), steps * flight.dt)
         settling = flight.settled.settling
         *commands, speed = watched
@@ -246,7 +246,7 @@ class Coast:
             if step == steps - 1 and settling:
                 before = (read.v_north(), read.v_east(), read.v_down()), read.time()
             if near_ground:
-                self.before_last = fdm[RISER["peak-lbs"]], fdm[RISER["peak-time-sec"]]
+                self.before_last = read.riser_peak(), read.riser_peak_time()
             if not run():
                 return Status.SCRIPT_ENDED
             now_speed = speed()
@@ -260,10 +260,10 @@ class Coast:
         """The riser force's peak JSBSim kept since it was last read: the opening's and the drop's; reset.
 
         At ground contact the contact step's share is left out (the tracker's peak before it)."""
-        fdm = flight.fdm
-        peak, time = fdm[RISER["peak-lbs"]], fdm[RISER["peak-time-sec"]]
+        read = flight.probe.read
+        peak, time = read.riser_peak(), read.riser_peak_time()
         if peak > 0.0:
-            fdm[RISER["peak-lbs"]] = 0.0
+            flight.probe.write.riser_peak(0.0)
         if self.before_last is not None and flight.ground.due(time):
             peak, time = self.before_last
         self.before_last = None

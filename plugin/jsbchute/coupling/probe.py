@@ -16,6 +16,7 @@ from .reactions import (
     FORCES,
     MAGNITUDE,
     OTHER_ALONG_PATH,
+    RISER,
     TOTAL_AIR_MASS,
     WIND,
     WIND_ALTITUDE,
@@ -41,11 +42,12 @@ READS = {
     **{f"magnitude_{k}": f"{force}/{MAGNITUDE}" for k, force in enumerate(FORCES)},
     **{f"external_{axis}": f"forces/fb{axis}-external-lbs" for axis in "xyz"},
     **{f"aero_{axis}": f"forces/fb{axis}-aero-lbs" for axis in "xyz"},
+    "riser_peak": RISER["peak-lbs"], "riser_peak_time": RISER["peak-time-sec"],
 }
 #: What the drop writes: short name -> JSBSim property.
 WRITES = {
     "wind_north": "atmosphere/wind-north-fps", "wind_east": "atmosphere/wind-east-fps",
-    "other_along_path": OTHER_ALONG_PATH, "distance_wanted": DISTANCE_WANTED,
+    "other_along_path": OTHER_ALONG_PATH, "distance_wanted": DISTANCE_WANTED, "riser_peak": RISER["peak-lbs"],
 }
 #: A property path JSBSim's property tree takes: names of letters, digits, '-', '_' and '.', an index in [].
 PROPERTY_NAME = re.compile(r"[A-Za-z_][\w.-]*(\[\d+\])?(/[A-Za-z_][\w.-]*(\[\d+\])?)*")
