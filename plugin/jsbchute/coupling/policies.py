@@ -45,9 +45,10 @@ SETTLE_CHECK_STEPS = 5
 INFLATION_REVIEW_S = 0.2
 
 
-def look(flight, now):
+def look(flight, now, peak=True):
     """A busy state at ``now`` [s]: divergence, its row (every step, or when one is due) or its force's share of
-    the peaks, then the time limit and the ground; the Status when the drop ends here."""
+    the peaks (but with ``peak`` false: a coasting chunk's, which JSBSim's tracker has), then the time limit and
+    the ground; the Status when the drop ends here."""
     if flight.divergence.due(now):
         return flight.divergence.fire(now)
     touching = flight.ground.due(now)
@@ -55,7 +56,7 @@ def look(flight, now):
     if flight.every_step or now >= recorder.next_s - TIME_TOLERANCE_S:
         recorder.record(opening=not touching)
         recorder.next_s = now + COARSE_RECORD_INTERVAL_S
-    elif not touching:
+    elif peak and not touching:
         recorder.peak()
     if flight.time_limit.due(now):
         return flight.time_limit.fire(now)
@@ -215,10 +216,13 @@ class Coast:
     def _chunks(self, flight, parachute):
         read, time = flight.probe.read, flight.probe.read.time
         watched = flight.watches() + [read.vt]
+        # The state coasting starts from is looked at in full; the force of every later one is in JSBSim's peak.
+        first = True
         while True:
             self._harvest(flight, parachute)
             now = time()
-            status = look(flight, now) or flight.fire_due(now)
+            status = look(flight, now, peak=first) or flight.fire_due(now)
+            first = False
             if status is not None or not flight.busy() or not flight.coasting():
                 return status
             flight.update_air(now)
