@@ -100,9 +100,9 @@ def test_the_default_step_finds_the_fixed_steps_carp(example):
 SUMMARY_PEAK = 1e-9
 SUMMARY_LANDING_TIME_S = 0.02
 #: a22-halo's main is deployed by its script's height after the drogue's descent, flown at fitted steps with the
-#: main stowed (coupling/waits.py) from where each drop's drogue settled: steps apart, the two reach the main's
-#: height at other states and its peak differs by this (measured 9.2e-6, 0.05 lb).
-SUMMARY_PEAK_AFTER_A_STOWED_DESCENT = 2e-5
+#: main stowed (coupling/waits.py) from where each drop's drogue settled, a few steps apart: the two reach the
+#: main's height at states a little apart, and its peak and its time differ by this (measured 4.0e-9 and 3.9e-9 s).
+SUMMARY_PEAK_AFTER_A_STOWED_DESCENT = 1e-8
 
 
 @pytest.mark.parametrize("script", ["scripts/g12-a22-static-line.xml", "scripts/g11-reefed-static-line.xml",
@@ -113,8 +113,8 @@ def test_a_drop_kept_for_its_summary_has_every_steps_peaks(script):
         after_stowed_descent = "a22-halo" in script and ours["name"] == "main"
         assert ours["peak_force_lbs"] == pytest.approx(reference["peak_force_lbs"], rel=(
             SUMMARY_PEAK_AFTER_A_STOWED_DESCENT if after_stowed_descent else SUMMARY_PEAK))
-        if not after_stowed_descent:
-            assert ours["peak_time_s"] == pytest.approx(reference["peak_time_s"], abs=1e-9)
+        assert ours["peak_time_s"] == pytest.approx(reference["peak_time_s"], abs=(
+            SUMMARY_PEAK_AFTER_A_STOWED_DESCENT if after_stowed_descent else 1e-9))
     # The drop's peak is its largest stage's (a22-halo's main's).
     assert summary.peak_force_lbs == max(stage["peak_force_lbs"] for stage in summary.stages)
     assert abs(summary.landing_time_s - recorded.landing_time_s) < SUMMARY_LANDING_TIME_S

@@ -30,7 +30,7 @@ from .reactions import AIRCRAFT_DISTANCE
 #: the fitted step's error there is first order in the step: a22-halo's landing moved 2.03 ft from the fixed
 #: step's at the descent's 0.17 s chunks, 1.28 ft at 0.1 s, 0.37 ft at 0.05 s; it comes from the drogue's
 #: pendulum, stepped at the descent's step while it swings less than swing.RESOLVED_SWING_RAD (with the
-#: pendulum's phase bound at every amplitude, 0.011 ft at the descent's step).
+#: pendulum's phase bound at every amplitude and no cap: 0.001 ft, in 6,191 steps where the cap takes 4,142).
 MAX_STOWED_STEP_S = 0.05
 #: The properties whose approach a drop bounds, by kind.
 KINDS = {"simulation/sim-time-sec": "time", "position/h-agl-ft": "height", "position/h-sl-ft": "height",
