@@ -111,7 +111,8 @@ def test_the_momentum_peak_is_k_m_v_over_t_f_at_the_porous_fill():
     s = solve_opening(200.0, [150.0, 300.0], CANOPY, 0.05, sigma=[1.0, 0.5], solver="momentum")
     porous = solve_opening(200.0, [150.0, 300.0], CANOPY, 0.05, sigma=[1.0, 0.5], solver="porous-distance")
     np.testing.assert_array_equal(s.filling_time_s, porous.filling_time_s)  # the porous law's t_f
-    np.testing.assert_array_equal(s.peak_time_s, porous.peak_time_s)  # eqn 13's peak time
+    # The law gives no peak time (eqn 13's would be another model's): none, not a number to print.
+    assert np.isnan(s.peak_time_s).all()
     # The law's own constant; to rounding only.
     np.testing.assert_allclose(s.peak_force_lbs, 1.51 * 200.0 / STANDARD_GRAVITY * np.array([150.0, 300.0])
                                / s.filling_time_s, rtol=1e-12)
@@ -137,3 +138,22 @@ def test_the_momentum_law_fills_a_g12_in_seconds_with_peaks_growing_with_the_loa
     np.testing.assert_allclose(s.filling_time_s, 2.33, atol=0.005)
     np.testing.assert_allclose(s.peak_force_lbs, [3087.0, 4411.0, 6616.0, 9704.0], rtol=1e-3)
     assert np.all(s.opening_force_coefficient < 0.1)  # far below the cap of 1.7
+
+
+def test_a_batch_of_momentum_openings_is_solved_with_no_peak_time_and_its_summary_names_the_law():
+    from jsbchute.opening.batch import solve_cases
+    from jsbchute.output.text import opening_record, opening_summary
+
+    cases = {"weight_lb": [1000.0, 200.0], "velocity_fps": [200.0, 150.0], "diameter_ft": [28.0, 28.0],
+             "altitude_ft": [5000.0, 1000.0], "porosity": [0.05, 0.05], "cd": [0.75, 0.75],
+             "max_diameter_ratio": [0.637, 0.637]}
+    table = solve_cases(cases, solver="momentum").to_pydict()
+    assert table["status"] == ["ok", "ok"] and table["peak_time_s"] == [None, None]
+    single = solve_opening(1000.0, 200.0, Canopy(28.0, cd=0.75, max_diameter_ratio=0.637), 0.05,
+                           altitude_ft=5000.0, solver="momentum")
+    assert table["peak_force_lbs"][0] == pytest.approx(float(single.peak_force_lbs), rel=1e-12)
+    record = opening_record(single, {"weight_lb": 1000.0, "velocity_fps": 200.0, "diameter_ft": 28.0, "cd": 0.75,
+                                     "max_diameter_ratio": 0.637, "line_length_ft": 28.0, "porosity": 0.05})
+    text = opening_summary(record)
+    assert record["peak_time_s"] is None and "time of the peak" not in text
+    assert "Heinrich" not in text.splitlines()[0] and "K m v_s/t_f" in text.splitlines()[0]

@@ -285,8 +285,10 @@ def solve_table(table, solver="closed", row_reasons=None):
     solved = ~spoiled
     results = {name: np.full(n, np.nan) for name in SOLUTION_COLUMNS + ENVELOPE_COLUMNS
                if name not in ("extrapolation", "interval_note")}
-    # Every result must be finite for the row to be solved; the interval of a model without one is null.
-    checked = [name for name in results if has_interval(solver) or name not in INTERVAL_COLUMNS]
+    # Every result must be finite for the row to be solved; the interval of a model without one is null, and
+    # so is the peak time of a model that gives none.
+    checked = [name for name in results if (has_interval(solver) or name not in INTERVAL_COLUMNS)
+               and (name != "peak_time_s" or get_model(solver).gives_peak_time)]
     reason_text = np.full(n, "", dtype=object)
     filled = np.zeros(n, bool)
     rows = np.flatnonzero(solved)
@@ -316,7 +318,8 @@ def solve_table(table, solver="closed", row_reasons=None):
             arrays.append(notes.take(pa.array(extrapolated.astype(np.int8), mask=~filled)))
         elif name == "extrapolated":
             arrays.append(pa.array(results[name] > 0.5, pa.bool_(), mask=~filled))
-        elif name in INTERVAL_COLUMNS:
+        elif name in INTERVAL_COLUMNS or name == "peak_time_s":
+            # A model without an interval, or without a peak time: null, not NaN.
             arrays.append(pa.array(results[name], mask=~filled | ~np.isfinite(results[name])))
         else:
             arrays.append(pa.array(results[name], mask=~filled))

@@ -148,6 +148,8 @@ class OpeningModel:
     description = ""
     #: Keyword options :meth:`solve` accepts.
     options = ()
+    #: Whether :meth:`solve` gives the peak's time (a peak-load method may not: NaN).
+    gives_peak_time = True
     #: Whether the model predicts the filling time (the theories) or is given it (the baselines).
     predicts_filling_time = True
     #: Whether the model gives an inflation schedule a drop can fly (a peak-load method does not).

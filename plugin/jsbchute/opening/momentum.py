@@ -126,13 +126,16 @@ class MomentumModel(PeakLoadMethod, PorousDistanceModel):
     description = ("peak K m v_s/t_f (the payload's momentum over the fill), t_f = porous-distance's "
                    "(a peak-load method: flies no drop)")
     options = ("fill_constant", "flow_exponent", "force_constant")
+    gives_peak_time = False
 
     def solve(self, conditions, *, fill_constant=POROUS_FILL_CONSTANT, flow_exponent=POROUS_FLOW_EXPONENT,
               force_constant=MOMENTUM_FORCE_CONSTANT):
-        """t_f [s], the peak force [lb] and eqn 13's peak time [s] at ``conditions``."""
+        """t_f [s] and the peak force [lb] at ``conditions``; no peak time (NaN: the law gives none, and eqn
+        13's would be another model's)."""
         c = conditions
         t_f = porous_filling_time(c.canopy.diameter_ft, c.velocity_fps, c.sigma, fill_constant, flow_exponent)
         out = theory_peak_force(c, t_f)
         out["peak_force_lbs"] = momentum_peak_force(c.weight_lb, c.velocity_fps, t_f, c.sigma,
                                                     c.canopy.drag_area_ft2, force_constant)
+        out["peak_time_s"] = np.full_like(np.asarray(out["peak_force_lbs"], dtype=float), np.nan)
         return out

@@ -11,6 +11,9 @@ import numpy as np
 from ..paper import SECTION_9_CLAIMS, TABLE_OF_WEIGHT, TEST_WEIGHTS_LB
 from .tables import json_ready
 
+#: The solvers of the paper's theory, and the paper, named in an opening's summary (another model by itself).
+THEORY = ("closed", "numerical")
+PAPER = "Heinrich 1972"
 #: Output keys of one opening, in order, with their labels and units.
 OPENING_FIELDS = (
     ("filling_time_s", "filling time t_f", "s", ".3f"),
@@ -38,13 +41,14 @@ def opening_record(solution, inputs):
     -------
     dict
         The keys of :data:`OPENING_FIELDS` (s, lb, ft, s/ft), ``fills``, ``status``,
-        ``solver``, the eqn 1 terms at the peak [lb] when it fills (None for a model that
+        ``solver``, ``model`` (its description), the eqn 1 terms at the peak [lb] when it fills (None for a model that
         gives the peak only, such as ``pflanz``), and ``inputs``.
     """
     record = json_ready({key: float(getattr(solution, key)) for key, *_ in OPENING_FIELDS})
     record["fills"] = bool(solution.fills)
     record["status"] = "ok" if solution.fills else "does not fill"
     record["solver"] = solution.solver
+    record["model"] = solution.model.description
     if solution.fills and not _has_history(solution):
         record["force_terms_at_peak_lbs"] = None
     elif solution.fills:
@@ -78,7 +82,7 @@ def opening_summary(record):
     """
     inputs = record["inputs"]
     lines = [
-        f"Parachute opening, {record['solver']} solver (Heinrich 1972)",
+        f"Parachute opening, {record['solver']} solver ({PAPER if record['solver'] in THEORY else record['model']})",
         (f"  suspended weight {inputs['weight_lb']:.1f} lb, snatch velocity {inputs['velocity_fps']:.1f} ft/s, "
         f"sigma {record['sigma']:.4f}"),
         (f"  canopy D_o {inputs['diameter_ft']:.2f} ft, C_D {inputs['cd']:.3f}, D_pmax/D_o "
