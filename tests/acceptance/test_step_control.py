@@ -215,6 +215,22 @@ def test_a_reefed_stage_settles_at_the_scripts_step_until_its_cutters_fire():
     assert len(reefed) > 100 and reefed.max() == pytest.approx(1 / 120, rel=1e-4)
 
 
+def test_a_drogue_cut_away_over_a_stowed_main_leaves_its_height_deployment_at_the_fixed_steps_step(tmp_path):
+    """The drogue released at 3,000 ft, the main deployed at 2,500 ft: the free fall between flown at fitted
+    steps after the release's few script steps (stepped at once at 0.05 s, the main came a script step late and
+    its peak 0.22 % low; measured now: the same step, the peak 0.03 % low)."""
+    script = write_run_script(tmp_path / "cut-then-main.xml", "a22-halo", [
+        ("static line", "parachutes/aircraft-distance-ft ge 15.0", {"parachutes/drogue/deploy-cmd": 1}),
+        ("cut away", "position/h-agl-ft le 3000", {"parachutes/drogue/release-cmd": 1}),
+        ("main", "position/h-agl-ft le 2500", {"parachutes/main/deploy-cmd": 1})],
+        initialize="release-18000ft-250fps", end_s=900)
+    fixed, default = (Drop(script, root=jsbsim_root(), fixed_step=fixed_step).run(every_step=False).summary
+                      for fixed_step in (True, False))
+    snatch = [{stage["name"]: stage["snatch_time_s"] for stage in s.stages}["main"] for s in (fixed, default)]
+    assert snatch[1] == pytest.approx(snatch[0], abs=1e-9), f"the main snatched {snatch[1] - snatch[0]:+.4f} s late"
+    _lands_as_the_fixed_step(lambda fixed_step: Drop(script, root=jsbsim_root(), fixed_step=fixed_step))
+
+
 #: The ground approach of g12-a22 (the last 0.6 s before the lowest contact reaches the ground): at most this
 #: many steps (measured 12: 0.2, 0.13, 0.089, 0.059, 0.040, 0.026, 0.018 s, then the script's; the script's step
 #: over the last 0.5 s took some 60), the last ones the script's, and no step of a few microseconds in the

@@ -31,7 +31,7 @@ def test_the_drop_scripts_jsbchute_writes_are_seen_coming(tmp_path):
                                                      canopy="main"))
     (static,) = script_waits(tmp_path / "static.xml")
     assert static.commands == {"parachutes/main/deploy-cmd"} and static.delay_s == pytest.approx(0.2)
-    assert static.thresholds == (Threshold("distance", "parachutes/aircraft-distance-ft", 15.0, True),)
+    assert static.thresholds == (Threshold("distance", "parachutes/aircraft-distance-ft", 15.0, True, False),)
     (tmp_path / "halo.xml").write_text(drop_script("a22-halo", "release.xml", 1.0, canopy="drogue", main="main",
                                                    main_height_agl_ft=1200.0))
     deploy, aad, cut_away = script_waits(tmp_path / "halo.xml")
@@ -112,6 +112,10 @@ def test_events_done_bound_no_step(tmp_path):
     waiting = _flight(tmp_path, [DROGUE_AT_2S, MAIN_AT_1200FT, later], states={"drogue": RELEASED, "main": RELEASED})
     # Before its time, the script's step (a time waited for is not approached at fitted steps).
     assert waiting.step_bound_s(2.96) == 0.0
+    # A strict time (gt) does not hold at a step that starts on it: the script's step there, done after.
+    strict = ("porosity", "simulation/sim-time-sec gt 3.0", {"parachutes/main/porosity": 0.05})
+    waiting = _flight(tmp_path, [DROGUE_AT_2S, MAIN_AT_1200FT, strict], states={"drogue": RELEASED, "main": RELEASED})
+    assert waiting.step_bound_s(3.0) == 0.0 and waiting.step_bound_s(3.0 + SCRIPT_DT_S) == MAX_STOWED_STEP_S
 
 
 def test_a_canopy_no_event_deploys_leaves_the_scripts_step(tmp_path):

@@ -20,6 +20,7 @@ from .contract import DEPLOY, RELEASE
 from .parachute import DEPLOYING, INFLATING, OPEN, RELEASED, STOWED, TIME_TOLERANCE_S
 from .record import Impact
 from .result import Status
+from .steps import RELEASE_SCRIPT_STEPS
 
 #: After full inflation every step is recorded until the transient has settled: the
 #: acceleration within this many g of the steady descent's (none).
@@ -112,6 +113,7 @@ class Release(CanopyEvent):
                                   f"{canopy.system.property(DEPLOY)}: a canopy never deployed cannot be released")
             return Status.INVALID_COMMAND
         self.flight.shed(canopy, canopy.release())
+        self.flight.script_steps_until_s = now + RELEASE_SCRIPT_STEPS * self.flight.script_dt
 
 
 class Snatch(CanopyEvent):

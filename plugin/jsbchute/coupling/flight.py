@@ -118,14 +118,15 @@ class Flight:
         self.policies = {"every step": EveryStep(), "coast": Coast(), "fitted": Fitted()}
         self.inflation_bound = HeldBound()
         self.script_dt = self.dt = read.dt()
-        self.deployed = False
-        self.detail = None
+        self.deployed, self.detail = False, None
         #: What did not fill while another canopy held the load, one line each (status CANOPY_DID_NOT_FILL).
         self.unfilled = []
         #: The state at ground contact (:class:`~jsbchute.coupling.record.Impact`), None before it.
         self.impact = None
         #: Events fired so far (the loop's progress, with the time).
         self.fired = 0
+        #: Until when [s] the fitted step is the script's (a release: steps.RELEASE_SCRIPT_STEPS).
+        self.script_steps_until_s = -math.inf
 
     def _weigh(self):
         #: The body's mass M_b [slug], JSBSim's; less what each release sheds (:meth:`shed`).

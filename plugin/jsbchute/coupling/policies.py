@@ -349,7 +349,8 @@ class Fitted:
         the step still grows."""
         step = Fitted.step(flight)
         if step <= flight.script_dt:
-            return step, math.inf
+            # Chosen again when the script's steps after a release are over (else at the rows).
+            return step, flight.script_steps_until_s if flight.script_steps_until_s > now else math.inf
         # Within the ground approach (or a script's step from it) the step shrinks at every step.
         approach = _approach_s(flight)
         return step, now + min(approach if approach > flight.script_dt else step, _wait_bound_s(flight, now),
@@ -362,12 +363,15 @@ class Fitted:
         (:class:`~jsbchute.coupling.waits.Waits`: the script's near one, or throughout where one cannot be
         seen coming) and than a third of the time to the ground within its approach
         (:func:`~jsbchute.coupling.steps.ground_approach_step_s`), and the script's with ``fixed_step``, while
-        a canopy deploys and for the last two of its steps before the ground."""
+        a canopy deploys, for a few steps after a release (:data:`~jsbchute.coupling.steps.RELEASE_SCRIPT_STEPS`)
+        and for the last two of its steps before the ground."""
         # Looked at whatever the step: a swing that has died out stops the pendulum (coupling/swing.py).
         swing_limit = flight.swing.step_limit_s()
         read = flight.probe.read
-        wait = _wait_bound_s(flight, read.time())
-        if flight.fixed_step or wait <= flight.script_dt or any(p.state is DEPLOYING for p in flight.parachutes):
+        now = read.time()
+        wait = _wait_bound_s(flight, now)
+        if (flight.fixed_step or wait <= flight.script_dt or now < flight.script_steps_until_s - TIME_TOLERANCE_S
+                or any(p.state is DEPLOYING for p in flight.parachutes)):
             return flight.script_dt
         # The script's step for the last two of its steps before the lowest contact reaches the ground.
         approach = ground_approach_step_s(read.contact_height(), read.v_down())

@@ -63,6 +63,10 @@ STEP_REVIEW_STEPS = 10
 #: Ground contact is looked for at every step of a stretch that could reach the ground
 #: (:func:`could_reach_ground`): within twice its fall and this [ft].
 GROUND_MARGIN_FT = 10.0
+#: After a canopy's release the forces jump: the script's step for this many steps, so that JSBSim's multistep
+#: integrators carry no rate of before it into a longer step (a drogue cut away over a stowed main, stepped at
+#: once at 0.05 s, took 0.5 ft/s into the free fall, and the main's height came one or two script steps late).
+RELEASE_SCRIPT_STEPS = 3
 #: The ground approach begins this long [s] before the lowest contact reaches the ground at the present
 #: descent rate; within it a step is at most this part of the time left.
 GROUND_APPROACH_S = 0.6

@@ -3,9 +3,10 @@
 JSBSim tests a run script's event conditions at the start of every step, so an event whose condition comes
 true during a long step fires late. While a canopy is stowed the drop therefore flies the script's step, but
 where it waits for a height only: a main under a drogue, deployed (and the drogue cut away) as the load
-passes a height, for minutes of descent. Where every event of the script is a threshold on a time, a height
-or the static line's distance from the aircraft, combined by AND (:func:`script_waits`), every canopy is
-deployed by one, and the events still to come wait for a height, the fitted step is flown, no longer than
+passes a height, for minutes of descent. Where every event of the script has a threshold on a time, a height
+or the static line's distance from the aircraft among its lines, combined by AND (:func:`script_waits`; its
+other lines, a speed, a command, can only delay it), every canopy is deployed by one, and the events still to
+come wait for a height, the fitted step is flown, no longer than
 half the time :meth:`Waits.step_bound_s` finds before the first height could be reached (twice the worst
 fall at the present descent rate and 2 g, :func:`approach_time`) nor :data:`MAX_STOWED_STEP_S`; the steps
 shrink as the height nears, the script's again within two of its steps of it, and they are whole numbers of
@@ -37,16 +38,19 @@ KINDS = {"simulation/sim-time-sec": "time", "position/h-agl-ft": "height", "posi
          AIRCRAFT_DISTANCE: "distance", LEGACY_AIRCRAFT_DISTANCE: "distance"}
 #: JSBSim's comparison operators (FGCondition): True for a threshold approached from below.
 RISING = {"ge": True, "gt": True, ">=": True, ">": True, "le": False, "lt": False, "<=": False, "<": False}
+#: The strict ones (a time of ``gt`` is not yet passed at a step that starts on it).
+STRICT = {"gt", ">", "lt", "<"}
 
 
 @dataclass(frozen=True)
 class Threshold:
-    """A line of an event's condition, ``name`` rising to (or falling to) ``value``."""
+    """A line of an event's condition, ``name`` rising to (or falling to) ``value``, ``strict`` past it."""
 
     kind: str
     name: str
     value: float
     rising: bool
+    strict: bool = False
 
 
 @dataclass(frozen=True)
@@ -126,7 +130,7 @@ def _threshold(line):
     """A line ``PROPERTY OP NUMBER`` on a property of :data:`KINDS` as a Threshold, else None."""
     if len(line) != 3 or line[0] not in KINDS or line[1] not in RISING or math.isnan(_number(line[2])):
         return None
-    return Threshold(KINDS[line[0]], line[0], float(line[2]), RISING[line[1]])
+    return Threshold(KINDS[line[0]], line[0], float(line[2]), RISING[line[1]], line[1] in STRICT)
 
 
 class Waits:
@@ -167,7 +171,9 @@ class Waits:
         # from then on; one with a delay, a script step after the time and the delay.
         time = max(t.value for t in timed)
         if wait.delay_s == 0.0:
-            return now < time - TIME_TOLERANCE_S
+            # A strict line (gt) at a step that starts on its time holds at the next one only.
+            strict = any(t.strict and t.value == time for t in timed)
+            return now <= time + TIME_TOLERANCE_S if strict else now < time - TIME_TOLERANCE_S
         return now <= time + wait.delay_s + self.flight.script_dt
 
     def _time_to(self, wait, now):
