@@ -13,7 +13,6 @@ state is new (:mod:`jsbchute.coupling.policies`).
 """
 
 import math
-import xml.etree.ElementTree as ET
 
 from ..physics.atmosphere import STANDARD_GRAVITY
 from .contract import DEPLOY, RELEASE
@@ -21,6 +20,7 @@ from .parachute import DEPLOYING, INFLATING, OPEN, RELEASED, STOWED, TIME_TOLERA
 from .record import Impact
 from .result import Status
 from .steps import RELEASE_SCRIPT_STEPS
+from .waits import script_events
 
 #: After full inflation every step is recorded until the transient has settled: the
 #: acceleration within this many g of the steady descent's (none).
@@ -212,12 +212,11 @@ def deploy_events(source, commands):
         ``(name, condition)`` of each event setting one of ``commands`` to 0.5 or more (a command is set at
         0.5 or more); None when the script cannot be read.
     """
-    try:
-        root = ET.parse(source).getroot()
-    except (OSError, ET.ParseError, TypeError):
+    events = script_events(source)
+    if events is None:
         return None
     found = []
-    for event in root.iter("event"):
+    for event in events:
         for setting in event.iter("set"):
             try:
                 value = float(setting.get("value", "nan"))

@@ -94,12 +94,11 @@ def script_waits(source):
     -------
     tuple of Wait or None
     """
-    try:
-        root = ET.parse(source).getroot()
-    except (OSError, ET.ParseError, TypeError):
+    events = script_events(source)
+    if events is None:
         return None
     waits = []
-    for event in root.iter("event"):
+    for event in events:
         condition = event.find("condition")
         if (event.get("continuous", "").lower() == "true" or condition is None or len(condition)
                 or condition.get("logic", "AND").upper() != "AND"):
@@ -117,6 +116,14 @@ def script_waits(source):
                           tuple(thresholds), _number(delay.text if delay is not None else "0"),
                           len(thresholds) == len(lines)))
     return tuple(waits)
+
+
+def script_events(source):
+    """The ``<event>`` elements of a run script, in order; None when it cannot be read."""
+    try:
+        return list(ET.parse(source).getroot().iter("event"))
+    except (OSError, ET.ParseError, TypeError):
+        return None
 
 
 def _number(text):
