@@ -42,6 +42,13 @@ def test_the_drop_scripts_jsbchute_writes_are_seen_coming(tmp_path):
     assert cut_away.thresholds == (Threshold("height", "position/h-agl-ft", 1200.0, False),)
 
 
+def test_an_operator_in_capitals_is_read_as_jsbsim_reads_it(tmp_path):
+    script = write_run_script(tmp_path / "upper.xml", "a22-halo", [
+        ("main", "position/h-agl-ft LE 1200", {"parachutes/main/deploy-cmd": 1})])
+    (wait,) = script_waits(script)
+    assert wait.thresholds == (Threshold("height", "position/h-agl-ft", 1200.0, False, False),)
+
+
 @pytest.mark.parametrize("condition", [
     '<condition logic="OR">simulation/sim-time-sec ge 2.0\n velocities/vt-fps le 50</condition>',
     "<condition>simulation/sim-time-sec ge 2.0<condition>position/h-agl-ft le 900</condition></condition>",

@@ -33,10 +33,10 @@ from .reactions import AIRCRAFT_DISTANCE
 #: pendulum, stepped at the descent's step while it swings less than swing.RESOLVED_SWING_RAD (with the
 #: pendulum's phase bound at every amplitude and no cap: 0.001 ft, in 6,191 steps where the cap takes 4,142).
 MAX_STOWED_STEP_S = 0.05
-#: The properties whose approach a drop bounds, by kind.
+#: The properties a condition's line is read on, by kind (of which only a height is approached; see the module).
 KINDS = {"simulation/sim-time-sec": "time", "position/h-agl-ft": "height", "position/h-sl-ft": "height",
          AIRCRAFT_DISTANCE: "distance", LEGACY_AIRCRAFT_DISTANCE: "distance"}
-#: JSBSim's comparison operators (FGCondition): True for a threshold approached from below.
+#: JSBSim's comparison operators (FGCondition, either case): True for a threshold approached from below.
 RISING = {"ge": True, "gt": True, ">=": True, ">": True, "le": False, "lt": False, "<=": False, "<": False}
 #: The strict ones (a time of ``gt`` is not yet passed at a step that starts on it).
 STRICT = {"gt", ">", "lt", "<"}
@@ -135,9 +135,10 @@ def _number(text):
 
 def _threshold(line):
     """A line ``PROPERTY OP NUMBER`` on a property of :data:`KINDS` as a Threshold, else None."""
-    if len(line) != 3 or line[0] not in KINDS or line[1] not in RISING or math.isnan(_number(line[2])):
+    operator = line[1].lower() if len(line) == 3 else ""
+    if len(line) != 3 or line[0] not in KINDS or operator not in RISING or math.isnan(_number(line[2])):
         return None
-    return Threshold(KINDS[line[0]], line[0], float(line[2]), RISING[line[1]], line[1] in STRICT)
+    return Threshold(KINDS[line[0]], line[0], float(line[2]), RISING[operator], operator in STRICT)
 
 
 class Waits:
