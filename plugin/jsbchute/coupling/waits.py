@@ -149,6 +149,7 @@ class Waits:
         # The commands whose events are done once their canopy has moved on.
         self._deploys = {p.system.property(DEPLOY): p for p in flight.parachutes}
         self._releases = {p.system.property(RELEASE): p for p in flight.parachutes}
+        self._commands = frozenset(self._deploys) | frozenset(self._releases)
         commanded = set().union(*(wait.commands for wait in waits)) if waits is not None else set()
         # A canopy no event of the script deploys may be deployed by its model's own systems, unseen.
         self.waits = waits if set(self._deploys) <= commanded else None
@@ -170,7 +171,7 @@ class Waits:
                 return True
             if name in self._releases and self._releases[name].state is not RELEASED:
                 return True
-        if wait.sets <= set(self._deploys) | set(self._releases):
+        if wait.sets <= self._commands:
             return False
         timed = [t for t in wait.thresholds if t.kind == "time" and t.rising]
         if not wait.bounded or len(timed) != len(wait.thresholds):
