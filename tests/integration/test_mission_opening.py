@@ -107,7 +107,7 @@ def _fake_fly(statuses):
     """A DropSpec.fly giving the drops' summaries with ``statuses`` in turn."""
     turns = iter(statuses)
 
-    def fly(spec, directory, fixed_step=False, every_step=True):
+    def fly(spec, directory, fixed_step=False, every_step=True, pool=None):
         return DropResult(_summary(next(turns)), history={})
     return fly
 

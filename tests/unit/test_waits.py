@@ -2,11 +2,12 @@
 coming, and how long a step may be before one could fire."""
 
 import math
+from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
 from jsbchute.coupling.parachute import RELEASED, STOWED
-from jsbchute.coupling.scripts import drop_script
+from jsbchute.coupling.scripts import DEPLOY_DELAY, DEPLOY_TIME, STATIC_LINE_STRETCHED, drop_script
 from jsbchute.coupling.waits import MAX_STOWED_STEP_S, Threshold, Waits, approach_time, script_waits
 from jsbchute.physics.atmosphere import STANDARD_GRAVITY
 
@@ -29,13 +30,17 @@ def test_the_drop_scripts_jsbchute_writes_are_seen_coming(tmp_path):
     drogue's cut-away: every event of them is a threshold."""
     (tmp_path / "static.xml").write_text(drop_script("g12-a22", "release.xml", 0.2, static_line_ft=15.0,
                                                      canopy="main"))
-    (static,) = script_waits(tmp_path / "static.xml")
-    assert static.commands == {"parachutes/main/deploy-cmd"} and static.delay_s == pytest.approx(0.2)
-    assert static.thresholds == (Threshold("distance", "parachutes/aircraft-distance-ft", 15.0, True, False),)
+    stretched, deploy = script_waits(tmp_path / "static.xml")
+    # The static line stretched gives a command of no canopy, and sets the deployment's time.
+    assert stretched.commands == {STATIC_LINE_STRETCHED} and stretched.sets == {STATIC_LINE_STRETCHED, DEPLOY_TIME}
+    assert stretched.thresholds == (Threshold("distance", "parachutes/aircraft-distance-ft", 15.0, True, False),)
+    assert deploy.commands == {"parachutes/main/deploy-cmd"} and deploy.delay_s == 0.0 and deploy.bounded
+    (line,) = deploy.thresholds
+    assert (line.kind, line.against, math.isnan(line.value)) == ("time", DEPLOY_TIME, True)
     (tmp_path / "halo.xml").write_text(drop_script("a22-halo", "release.xml", 1.0, canopy="drogue", main="main",
                                                    main_height_agl_ft=1200.0))
     deploy, aad, cut_away = script_waits(tmp_path / "halo.xml")
-    assert deploy.thresholds == (Threshold("time", "simulation/sim-time-sec", 1.0, True),)
+    assert deploy.thresholds[0].against == DEPLOY_DELAY
     assert aad.thresholds == (Threshold("height", "position/h-agl-ft", 1200.0, False),) and aad.bounded
     # The cut-away also waits for the drogue's deployment, a line no state bounds: its height is seen coming.
     assert cut_away.commands == {"parachutes/drogue/release-cmd"} and not cut_away.bounded
@@ -53,7 +58,7 @@ def test_an_operator_in_capitals_is_read_as_jsbsim_reads_it(tmp_path):
     '<condition logic="OR">simulation/sim-time-sec ge 2.0\n velocities/vt-fps le 50</condition>',
     "<condition>simulation/sim-time-sec ge 2.0<condition>position/h-agl-ft le 900</condition></condition>",
     "<condition>velocities/vt-fps le 50</condition>",
-    "<condition>simulation/sim-time-sec ge fcs/deploy-time</condition>",
+    "<condition>position/h-agl-ft le fcs/deploy-height</condition>",
 ])
 def test_an_event_that_cannot_be_seen_coming_leaves_the_scripts_step(tmp_path, condition):
     """Combined otherwise than by AND, nested, or on properties a state does not bound: None, and the drop flies
@@ -73,16 +78,19 @@ def test_a_continuous_event_and_a_script_that_cannot_be_read_leave_the_scripts_s
     assert script_waits(tmp_path / "missing.xml") is None
 
 
-def _flight(tmp_path, events, height_ft=3000.0, v_down_fps=100.0, states=None):
-    """A drop of two canopies, drogue and main, at ``height_ft`` descending at ``v_down_fps``, with ``events``."""
-    script = write_run_script(tmp_path / "drop.xml", "a22-halo", events)
+def _flight(tmp_path, events, height_ft=3000.0, v_down_fps=100.0, states=None, values=None):
+    """A drop of two canopies, drogue and main, at ``height_ft`` descending at ``v_down_fps``, with ``events`` (or
+    the run script they are) and the properties ``values`` (name -> a list holding the value, to change later)."""
+    script = events if isinstance(events, Path) else write_run_script(tmp_path / "drop.xml", "a22-halo", events)
+    nodes = {name: SimpleNamespace(get_double_value=lambda held=held: held[0]) for name, held in (values or {}).items()}
+    fdm = SimpleNamespace(get_property_manager=lambda: SimpleNamespace(get_node=nodes.get))
     states = states or {"drogue": STOWED, "main": STOWED}
     parachutes = [SimpleNamespace(state=states[name], system=SimpleNamespace(
         property=lambda leaf, name=name: f"parachutes/{name}/{leaf}")) for name in ("drogue", "main")]
     zero = lambda: 0.0
     read = SimpleNamespace(height=lambda: height_ft, altitude=lambda: height_ft, v_down=lambda: v_down_fps,
                            **{f"{kind}_{axis}": zero for kind in ("aero", "external") for axis in "xyz"})
-    flight = SimpleNamespace(parachutes=parachutes, probe=SimpleNamespace(read=read), script_dt=SCRIPT_DT_S,
+    flight = SimpleNamespace(parachutes=parachutes, probe=SimpleNamespace(read=read), script_dt=SCRIPT_DT_S, fdm=fdm,
                              body_mass=30.0, release=(0.0, 0.0, height_ft, 0.0), release_velocity=(0.0, 0.0))
     return Waits(flight, script_waits(script))
 
@@ -128,3 +136,39 @@ def test_events_done_bound_no_step(tmp_path):
 def test_a_canopy_no_event_deploys_leaves_the_scripts_step(tmp_path):
     """Its model's own systems may deploy it, which the script does not show: step bound 0 throughout."""
     assert _flight(tmp_path, [DROGUE_AT_2S]).step_bound_s(0.0) == 0.0
+
+
+def _static_line_halo(tmp_path, persistent=False):
+    """A drogue deployed 0.2 s after a 15 ft static line is stretched, the main at 1,200 ft, the drogue cut away."""
+    script = tmp_path / "static.xml"
+    text = drop_script("a22-halo", "release.xml", 0.2, static_line_ft=15.0, canopy="drogue", main="main",
+                       main_height_agl_ft=1200.0)
+    script.write_text(text.replace('<event name="static line stretched"',
+                                   '<event name="static line stretched" persistent="true"') if persistent else text)
+    return script
+
+
+def test_a_static_line_once_seen_stretched_no_longer_holds_the_step(tmp_path):
+    """The static line's event gives a command of no canopy: waited for at the script's step until the command is
+    seen given; then, the drogue deployed, the main's height alone bounds the step (the cap, far above it)."""
+    stretched = [0.0]
+    waits = _flight(tmp_path, _static_line_halo(tmp_path), states={"drogue": RELEASED, "main": STOWED},
+                    values={STATIC_LINE_STRETCHED: stretched})
+    assert waits.step_bound_s(0.5) == 0.0
+    stretched[0] = 1.0
+    assert waits.step_bound_s(0.5) == MAX_STOWED_STEP_S
+
+
+def test_a_persistent_event_may_fire_again_and_holds_the_step(tmp_path):
+    stretched = [0.0]
+    waits = _flight(tmp_path, _static_line_halo(tmp_path, persistent=True),
+                    states={"drogue": RELEASED, "main": STOWED}, values={STATIC_LINE_STRETCHED: stretched})
+    stretched[0] = 1.0
+    assert waits.step_bound_s(0.5) == 0.0
+
+
+def test_a_command_given_before_the_drop_is_no_sign_its_event_fired(tmp_path):
+    """A command of no canopy already at 1 as the drop starts: its event is waited for as any other."""
+    waits = _flight(tmp_path, _static_line_halo(tmp_path), states={"drogue": RELEASED, "main": STOWED},
+                    values={STATIC_LINE_STRETCHED: [1.0]})
+    assert waits.step_bound_s(0.5) == 0.0

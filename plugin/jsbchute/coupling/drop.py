@@ -187,6 +187,9 @@ class Drop:
         ``{"parachute/porosity": 0.054}``, a mass, a turbulence setting); a
         random seed (``atmosphere/randomseed``) once they are final
         (:func:`~jsbchute.coupling.probe.seeds`).
+    pool : jsbchute.coupling.pool.ModelPool, optional
+        Loaded models to take this drop's from, reset, and to keep it in for the next drop of the same run
+        script (a Monte Carlo's samples); by default the model is loaded anew.
 
     Raises
     ------
@@ -203,7 +206,7 @@ class Drop:
     """
 
     def __init__(self, script, solver=None, root=None, planet=None, wind=None, fixed_step=False, air=None,
-                 properties=None):
+                 properties=None, pool=None):
         solver = DEFAULT_SOLVER if solver is None else solver
         if solver not in DROP_SOLVERS:
             raise InputError(f"solver = {solver!r} cannot fly a drop (it gives no inflation schedule); accepted: "
@@ -228,6 +231,7 @@ class Drop:
         self.fixed_step = fixed_step
         self.air = air
         self.properties = dict(properties or {})
+        self.pool = pool
         # The temporary folder of a drop built by from_options without a directory; run() removes it.
         self._scratch = None
 
@@ -267,7 +271,7 @@ class Drop:
             optional second one deployed as the load passes ``main_height_agl_ft`` above the ground [ft] (an
             automatic activation device), and whether the first is released then (a drogue) or stays on.
         **kwargs
-            Passed to :class:`Drop` (``solver``, ``root``, ``planet``, ``wind``, ``air``, ``fixed_step``).
+            Passed to :class:`Drop` (``solver``, ``root``, ``planet``, ``wind``, ``air``, ``fixed_step``, ``pool``).
 
         Returns
         -------
@@ -298,9 +302,19 @@ class Drop:
                             "runs once)")
         # JSBSim prints a banner when it starts unless told not to.
         os.environ.setdefault("JSBSIM_DEBUG", "0")
+        fdm, said = (self.pool.load(self, self._read_script) if self.pool is not None
+                     else self._read_script(self._outputs.name))
+        set_properties(fdm, seeds(self.properties)[0], "properties")
+        fdm.run_ic()
+        check_release_latitude(fdm, self.script)
+        return fdm, said
+
+    def _read_script(self, outputs):
+        """A new JSBSim with the run script loaded (its model, initial conditions and events), its own
+        ``<output>`` files going to ``outputs``; what JSBSim said loading it."""
         fdm = jsbsim.FGFDMExec(str(self.root))
         fdm.set_debug_level(0)
-        outputs_aside(fdm, self._outputs.name)
+        outputs_aside(fdm, outputs)
         if self.planet is not None and not fdm.load_planet(str(self.planet), False):
             raise InputError(f"planet file {self.planet} could not be loaded")
         # JSBSim's logger prints what it finds wrong with a file: kept for the one-line error.
@@ -315,15 +329,11 @@ class Drop:
         if not loaded:
             raise InputError(f"run script {self.script} could not be loaded (does its model exist under "
                             f"{self.root / 'aircraft'}?)" + _jsbsim_said(said.getvalue()))
-        said = said.getvalue()
         step = fdm.get_delta_t()
         if STEP_LIMIT.violated(step):
             raise InputError(f"{self.script}: its run step " + STEP_LIMIT.message("dt", step)
                             + "; set <run dt=...> to JSBSim's usual 0.00833333 (120 Hz)")
-        set_properties(fdm, seeds(self.properties)[0], "properties")
-        fdm.run_ic()
-        check_release_latitude(fdm, self.script)
-        return fdm, said
+        return fdm, said.getvalue()
 
     def run(self, max_time_s=3600.0, stop_after_inflation=False, every_step=True, observer=None):
         """Run the drop to ground contact, or to full inflation.

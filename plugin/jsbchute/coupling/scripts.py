@@ -2,8 +2,9 @@
 
 Every name and path written into them is escaped as XML (:func:`xml.sax.saxutils.quoteattr`,
 :func:`xml.sax.saxutils.escape`): a folder whose name holds ``&``, ``<`` or ``"`` is a folder like any other.
-Property values are not written into scripts: :class:`~jsbchute.coupling.drop.Drop` sets them in JSBSim's
-property tree before the initial conditions.
+A drop's property values are not written into scripts: :class:`~jsbchute.coupling.drop.Drop` sets them in
+JSBSim's property tree before the initial conditions. A script jsbchute writes declares only its own: the
+deployment's delay and time (:data:`DEPLOY_DELAY`), so that two drops of a mission differ in their values only.
 """
 
 import math
@@ -187,9 +188,24 @@ def canopy_prefix(name):
     return LEGACY if name == LEGACY else f"{SYSTEMS}/{name}"
 
 
+#: The run script's own properties of a drop jsbchute writes: the deployment's delay [s] (after release, or after
+#: the static line is stretched), the time it is due [s] (:data:`NEVER_S` until the static line is stretched) and
+#: whether the static line is stretched (a command, 1 once given). A script's values are declared in its
+#: ``<run>``: two drops that differ only in them and in their release share one loaded model (coupling/pool.py).
+DEPLOY_DELAY = "jsbchute/deploy-delay-sec"
+DEPLOY_TIME = "jsbchute/deploy-time-sec"
+STATIC_LINE_STRETCHED = "jsbchute/static-line-stretched"
+#: A deployment time no drop reaches [s].
+NEVER_S = 1e9
+
+
 def drop_script(model, initialization, deploy_delay_s, static_line_ft=None, canopy=LEGACY, main=None,
                 main_height_agl_ft=None, release_first=True):
     """A JSBSim run script: release at t = 0, then deployment.
+
+    The deployment's delay is the script's property :data:`DEPLOY_DELAY`. A static line stretched sets
+    :data:`DEPLOY_TIME` to the time plus the delay (JSBSim's event ``<delay>`` takes only a number), and the
+    deployment comes at the start of the first step from then, as such a delay would bring it.
 
     Parameters
     ----------
@@ -218,30 +234,46 @@ def drop_script(model, initialization, deploy_delay_s, static_line_ft=None, cano
         The ``<runscript>`` document (run to 3600 s at dt = 1/120 s).
     """
     first = canopy_prefix(canopy)
-    if static_line_ft is None:
-        deploy = f"""
-    <event name="deploy">
-      <condition>simulation/sim-time-sec ge {deploy_delay_s:.6g}</condition>
-      <set name={quoteattr(f"{first}/{DEPLOY}")} value="1"/>
-    </event>"""
-    else:
-        # The single canopy's own system declares its static-line distance; the reactions file, everyone's.
-        distance = LEGACY_AIRCRAFT_DISTANCE if canopy == LEGACY else AIRCRAFT_DISTANCE
-        deploy = f"""
-    <event name="static line stretched">
-      <condition>{distance} ge {static_line_ft:.6g}</condition>
-      <delay>{deploy_delay_s:.6g}</delay>
-      <set name={quoteattr(f"{first}/{DEPLOY}")} value="1"/>
-    </event>"""
+    # The single canopy's own system declares its static-line distance; the reactions file, everyone's.
+    properties, deploy = _deploy_events(f"{first}/{DEPLOY}", deploy_delay_s, static_line_ft,
+                                        LEGACY_AIRCRAFT_DISTANCE if canopy == LEGACY else AIRCRAFT_DISTANCE)
     if main is not None:
         deploy += _main_events(first, canopy_prefix(main), main_height_agl_ft, release_first)
     return f"""<?xml version="1.0"?>
 <runscript name={quoteattr(f"jsbchute drop of {model}")}>
   <use aircraft={quoteattr(str(model))} initialize={quoteattr(str(Path(initialization).resolve()))}/>
-  <run start="0.0" end="3600" dt="0.00833333">{deploy}
+  <run start="0.0" end="3600" dt="0.00833333">{properties}{deploy}
   </run>
 </runscript>
 """
+
+
+def _deploy_events(command, deploy_delay_s, static_line_ft, distance):
+    """The script's own properties and the events that give the first canopy's deploy ``command``: on time, or
+    (with a static line) once the aircraft's ``distance`` reaches its length, plus the delay."""
+    properties = f"""
+    <property value="{deploy_delay_s:.6g}">{DEPLOY_DELAY}</property>"""
+    if static_line_ft is None:
+        return properties, f"""
+    <event name="deploy">
+      <condition>simulation/sim-time-sec ge {DEPLOY_DELAY}</condition>
+      <set name={quoteattr(command)} value="1"/>
+    </event>"""
+    properties += f"""
+    <property value="{NEVER_S:g}">{DEPLOY_TIME}</property>
+    <property value="0">{STATIC_LINE_STRETCHED}</property>"""
+    return properties, f"""
+    <event name="static line stretched">
+      <condition>{distance} ge {static_line_ft:.6g}</condition>
+      <set name="{STATIC_LINE_STRETCHED}" value="1"/>
+      <set name="{DEPLOY_TIME}">
+        <function><sum><property>simulation/sim-time-sec</property><property>{DEPLOY_DELAY}</property></sum></function>
+      </set>
+    </event>
+    <event name="deploy">
+      <condition>simulation/sim-time-sec ge {DEPLOY_TIME}</condition>
+      <set name={quoteattr(command)} value="1"/>
+    </event>"""
 
 
 def _main_events(first, main, main_height_agl_ft, release_first):

@@ -15,7 +15,11 @@ with ``fixed_step``.
 
 A time or a distance from the aircraft waited for keeps the script's step: such events come within seconds
 of the release, and the fitted free flight before them moved a retarded mk82 released at 600 ft/s to land
-2.1 ft from the fixed step's (its deployment at the same step).
+2.1 ft from the fixed step's (its deployment at the same step). So such a line may compare with a property
+as well as a number (``simulation/sim-time-sec ge jsbchute/deploy-time-sec``: the static line's chain of
+:func:`~jsbchute.coupling.scripts.drop_script`). An event that gives a command of no canopy (sets a property
+that was below 0.5 to 0.5 or more: the static line stretched) is done once it is seen given, but for a
+persistent one, which may fire again.
 """
 
 import math
@@ -25,6 +29,7 @@ from dataclasses import dataclass
 from ..physics.atmosphere import STANDARD_GRAVITY
 from .contract import DEPLOY, LEGACY_AIRCRAFT_DISTANCE, RELEASE
 from .parachute import RELEASED, STOWED, TIME_TOLERANCE_S
+from .probe import PROPERTY_NAME
 from .reactions import AIRCRAFT_DISTANCE
 
 #: While a canopy is stowed the step is at most this [s]. Under a drogue the descent is long and fast, and
@@ -44,26 +49,29 @@ STRICT = {"gt", ">", "lt", "<"}
 
 @dataclass(frozen=True)
 class Threshold:
-    """A line of an event's condition, ``name`` rising to (or falling to) ``value``, ``strict`` past it."""
+    """A line of an event's condition, ``name`` rising to (or falling to) ``value``, ``strict`` past it; a value
+    that is a property's (a time or a distance only) is NaN, and ``against`` names the property."""
 
     kind: str
     name: str
     value: float
     rising: bool
     strict: bool = False
+    against: str | None = None
 
 
 @dataclass(frozen=True)
 class Wait:
     """An event of the run script: the properties it sets, those it sets at 0.5 or more (a command given), the
     thresholds of its condition (all must hold: JSBSim's default logic), and its delay [s]; ``bounded`` is
-    whether every line is a threshold."""
+    whether every line is a threshold, ``persistent`` whether it may fire again."""
 
     sets: frozenset
     commands: frozenset
     thresholds: tuple
     delay_s: float
     bounded: bool
+    persistent: bool = False
 
 
 def approach_time(gap, rate, acceleration):
@@ -114,7 +122,7 @@ def script_waits(source):
         delay = event.find("delay")
         waits.append(Wait(frozenset(name for name, _ in sets), frozenset(name for name, value in sets if value >= 0.5),
                           tuple(thresholds), _number(delay.text if delay is not None else "0"),
-                          len(thresholds) == len(lines)))
+                          len(thresholds) == len(lines), event.get("persistent", "").lower() == "true"))
     return tuple(waits)
 
 
@@ -134,11 +142,16 @@ def _number(text):
 
 
 def _threshold(line):
-    """A line ``PROPERTY OP NUMBER`` on a property of :data:`KINDS` as a Threshold, else None."""
+    """A line ``PROPERTY OP NUMBER`` on a property of :data:`KINDS` as a Threshold (``PROPERTY OP PROPERTY`` on a
+    time or a distance, which only bound the step to the script's), else None."""
     operator = line[1].lower() if len(line) == 3 else ""
-    if len(line) != 3 or line[0] not in KINDS or operator not in RISING or math.isnan(_number(line[2])):
+    if len(line) != 3 or line[0] not in KINDS or operator not in RISING:
         return None
-    return Threshold(KINDS[line[0]], line[0], float(line[2]), RISING[operator], operator in STRICT)
+    kind, value = KINDS[line[0]], _number(line[2])
+    against = line[2] if math.isnan(value) and kind != "height" and PROPERTY_NAME.fullmatch(line[2]) else None
+    if math.isnan(value) and against is None:
+        return None
+    return Threshold(kind, line[0], value, RISING[operator], operator in STRICT, against)
 
 
 class Waits:
@@ -153,6 +166,12 @@ class Waits:
         commanded = set().union(*(wait.commands for wait in waits)) if waits is not None else set()
         # A canopy no event of the script deploys may be deployed by its model's own systems, unseen.
         self.waits = waits if set(self._deploys) <= commanded else None
+        # The other commands, by their properties' accessors, that are not yet given: their events have not fired.
+        others = commanded - self._commands
+        manager = flight.fdm.get_property_manager() if others else None
+        nodes = {name: manager.get_node(name) for name in others}
+        self._others = {name: node.get_double_value for name, node in nodes.items()
+                        if node is not None and node.get_double_value() < 0.5}
 
     def step_bound_s(self, now):
         """The longest step [s] from ``now`` [s] at which no pending event can fire late: half the time before
@@ -173,8 +192,10 @@ class Waits:
                 return True
         if wait.sets <= self._commands:
             return False
+        if not wait.persistent and any(name in self._others and self._others[name]() >= 0.5 for name in wait.commands):
+            return False
         timed = [t for t in wait.thresholds if t.kind == "time" and t.rising]
-        if not wait.bounded or len(timed) != len(wait.thresholds):
+        if not wait.bounded or len(timed) != len(wait.thresholds) or any(t.against for t in timed):
             return True
         # A timed event fires at the start of the first step from its time, whatever that step's length: done
         # from then on; one with a delay, a script step after the time and the delay.

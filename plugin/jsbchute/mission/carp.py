@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from ..coupling.drop import Status
+from ..coupling.pool import ModelPool
 from ..errors import DropError, InputError
 from ..opening.envelope import INTERVAL_LEVEL_PERCENT, INTERVAL_QUANTILES
 from .geodesy import local_offset_ft, moved, offset_position, track_axes
@@ -163,22 +164,22 @@ def landed(result, what):
     raise InputError(f"{what} {why_not_landed(result.summary)}")
 
 
-def _carp_drop(spec, release, directory, which, fixed_step=False):
+def _carp_drop(spec, release, directory, which, fixed_step=False, pool=None):
     """The summary of a drop of the CARP's search; a drop that fails or does not land says which it was."""
     try:
-        result = spec.released_at(*release).fly(directory, fixed_step=fixed_step)
+        result = spec.released_at(*release).fly(directory, fixed_step=fixed_step, pool=pool)
     except DropError as error:
         raise DropError(f"the CARP's {which} from {release[0]:.6f}, {release[1]:.6f} failed: {error}",
                         error.result, error.status) from None
     return landed(result, f"the CARP's {which}")
 
 
-def _search(spec, dz, tolerance_ft, max_iterations, directory, fixed_step):
+def _search(spec, dz, tolerance_ft, max_iterations, directory, fixed_step, pool):
     """The nominal drops from over the drop zone, each moved by the last one's miss: the last release point,
     its drop's summary, the misses [ft]."""
     release, misses = dz, []
     for iteration in range(1, max_iterations + 1):
-        summary = _carp_drop(spec, release, directory, f"nominal drop {iteration}", fixed_step=fixed_step)
+        summary = _carp_drop(spec, release, directory, f"nominal drop {iteration}", fixed_step, pool)
         miss_north, miss_east = local_offset_ft(*dz, summary.landing_latitude_deg, summary.landing_longitude_deg)
         misses.append(math.hypot(miss_north, miss_east))
         if misses[-1] <= tolerance_ft:
@@ -187,7 +188,7 @@ def _search(spec, dz, tolerance_ft, max_iterations, directory, fixed_step):
     return release, summary, misses
 
 
-def _stick(spec, dz, first, velocity, times, centre, directory, fixed_step):
+def _stick(spec, dz, first, velocity, times, centre, directory, fixed_step, pool):
     """Each load of the stick flown from its own release point; the centre's drop (``centre``: its release
     point and summary) is not flown again."""
     loads = []
@@ -196,7 +197,7 @@ def _stick(spec, dz, first, velocity, times, centre, directory, fixed_step):
             release, flown = centre
         else:
             release = moved(first, velocity, exit_time)
-            flown = _carp_drop(spec, release, directory, f"drop of load {load + 1}", fixed_step=fixed_step)
+            flown = _carp_drop(spec, release, directory, f"drop of load {load + 1}", fixed_step, pool)
         impact_north, impact_east = local_offset_ft(*dz, flown.landing_latitude_deg, flown.landing_longitude_deg)
         loads.append(StickLoad(load + 1, exit_time, *release, flown.landing_latitude_deg, flown.landing_longitude_deg,
                                impact_north, impact_east))
@@ -232,12 +233,14 @@ def find_carp(scenario, tolerance_ft=CARP_TOLERANCE_FT, max_iterations=CARP_MAX_
     dz = (scenario.dz_latitude_deg, scenario.dz_longitude_deg)
     velocity = ground_velocity_fps(scenario)
     times = exit_times(scenario)
-    with tempfile.TemporaryDirectory(prefix="jsbchute-carp-") as scratch:
-        release, s, misses = _search(spec, dz, tolerance_ft, max_iterations, Path(scratch) / "drop", fixed_step)
-        still = _carp_drop(spec.in_still_air(), release, Path(scratch) / "still", "still-air drop",
-                           fixed_step=fixed_step)
+    # The search's, the still air's and the stick's drops differ only in their release: one model, loaded once.
+    with tempfile.TemporaryDirectory(prefix="jsbchute-carp-") as scratch, ModelPool() as pool:
+        release, s, misses = _search(spec, dz, tolerance_ft, max_iterations, Path(scratch) / "drop", fixed_step,
+                                     pool)
+        still = _carp_drop(spec.in_still_air(), release, Path(scratch) / "still", "still-air drop", fixed_step,
+                           pool)
         first = moved(release, velocity, -times[-1] / 2)
-        stick = _stick(spec, dz, first, velocity, times, (release, s), Path(scratch) / "load", fixed_step)
+        stick = _stick(spec, dz, first, velocity, times, (release, s), Path(scratch) / "load", fixed_step, pool)
     along, across = track_axes(scenario.heading_deg)
     offset_north, offset_east = local_offset_ft(*dz, *first)
     throw_north, throw_east = still.landing_north_ft, still.landing_east_ft
@@ -308,7 +311,7 @@ def sampled_exit_times(scenario, load_inputs):
     return times
 
 
-def run_sample(scenario, carp, seed, index, directory):
+def run_sample(scenario, carp, seed, index, directory, pool=None):
     """One Monte Carlo sample from the CARP with sampled inputs: a drop per load of the stick.
 
     A drop that fails (it never opens, JSBSim gives up) is a row with its
@@ -326,6 +329,8 @@ def run_sample(scenario, carp, seed, index, directory):
         The sample's number.
     directory : Path
         Where the drop's run script is written.
+    pool : jsbchute.coupling.pool.ModelPool, optional
+        The loaded models its drops take theirs from (a chunk of samples loads its model once).
 
     Returns
     -------
@@ -346,11 +351,11 @@ def run_sample(scenario, carp, seed, index, directory):
         release = moved(carp.release_point, velocity, green_light + exit_time)
         spec = inputs.applied_to(nominal.released_at(*release), scenario.wind, scenario.knot_fps)
         rows.append(_run_load(scenario, spec, inputs, {"sample": index, "load": load + 1, "exit_time_s": exit_time},
-                              directory, (seed, index, load)))
+                              directory, (seed, index, load), pool))
     return rows
 
 
-def _run_load(scenario, spec, inputs, numbers, directory, seed_numbers):
+def _run_load(scenario, spec, inputs, numbers, directory, seed_numbers, pool):
     """The row of one load of a sample (its ``numbers``: sample, load from 1, exit time), flown as ``spec``: a drop
     that landed has its landing and opening, whatever its status; ``seed_numbers`` (the run's seed, the sample,
     the load's key from 0) key the draw of the model's error."""
@@ -359,7 +364,7 @@ def _run_load(scenario, spec, inputs, numbers, directory, seed_numbers):
     row.update(numbers, **inputs.columns, warnings="")
     try:
         # A sample is wanted for its summary: its peaks over every step, its rows every 0.5 s.
-        result = spec.fly(directory, every_step=False)
+        result = spec.fly(directory, every_step=False, pool=pool)
     except DropError as error:
         row["status"] = error.status.value if error.status else str(error)
         return row
@@ -490,5 +495,7 @@ def run_samples(scenario, carp, seed, indices):
     list of dict
         The :func:`run_sample` rows of each index (one per load), in order.
     """
-    with tempfile.TemporaryDirectory(prefix="jsbchute-mc-") as scratch:
-        return [row for i in indices for row in run_sample(scenario, carp, seed, int(i), Path(scratch) / "drop")]
+    # The samples' drops differ only in their release and deployment: a chunk loads the model once.
+    with tempfile.TemporaryDirectory(prefix="jsbchute-mc-") as scratch, ModelPool() as pool:
+        return [row for i in indices for row in run_sample(scenario, carp, seed, int(i), Path(scratch) / "drop",
+                                                           pool)]

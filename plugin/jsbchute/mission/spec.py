@@ -201,7 +201,7 @@ class DropSpec:
             return None
         return {POINTMASS_WEIGHT.format(self.ballast_index): self.ballast_lb}
 
-    def drop(self, directory, fixed_step=False):
+    def drop(self, directory, fixed_step=False, pool=None):
         """The Drop, not yet run.
 
         Parameters
@@ -210,6 +210,8 @@ class DropSpec:
             Where its run script is written.
         fixed_step : bool
             Fly it at the script's step (the reference for accuracy).
+        pool : jsbchute.coupling.pool.ModelPool, optional
+            The loaded models it may take its own from (the mission's drops share one script).
 
         Returns
         -------
@@ -222,16 +224,16 @@ class DropSpec:
             ground_elevation_ft=self.ground_elevation_ft, canopy=self.canopy, main=self.main,
             main_height_agl_ft=self.main_height_agl_ft, release_first=self.release_first, root=self.root,
             wind=self.wind, air=self.air, fixed_step=fixed_step, loaded_properties=self.loaded_properties,
-            solver=self.solver)
+            solver=self.solver, pool=pool)
 
-    def fly(self, directory, fixed_step=False, every_step=True):
+    def fly(self, directory, fixed_step=False, every_step=True, pool=None):
         """Make the Drop and run it.
 
         Parameters
         ----------
         directory : Path
             Where its run script is written.
-        fixed_step : bool
+        fixed_step, pool
             As :meth:`drop`'s.
         every_step : bool
             Record every step (else rows every 0.5 s; the peaks are over every step either way).
@@ -240,7 +242,7 @@ class DropSpec:
         -------
         jsbchute.coupling.drop.DropResult
         """
-        return self.drop(directory, fixed_step).run(every_step=every_step)
+        return self.drop(directory, fixed_step, pool).run(every_step=every_step)
 
 
 @dataclass(frozen=True)
