@@ -170,9 +170,8 @@ class _Loaded:
         fdm = self.fdm
         fdm.reset_to_initial_conditions(DONT_EXECUTE_RUN_IC)
         for name, read, write, loaded in self._loaded:
-            now = read()
-            # The seed is written whatever its value: the generator has drawn since.
-            if name == SIMULATION_SEED or (now != loaded and not (now != now and loaded != loaded)):
+            # The seed is written whatever its value: the generator has drawn since (a NaN loaded is written again).
+            if name == SIMULATION_SEED or read() != loaded:
                 write(loaded)
         for name, value in values.items():
             fdm[name] = value
