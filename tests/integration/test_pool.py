@@ -12,7 +12,7 @@ from jsbchute.mission.carp import find_carp, run_sample
 from jsbchute.mission.scenario import load_scenario
 from jsbchute.mission.spec import DropSpec, SampledInputs
 
-from tests.builders import GRAVITY_FREE_PLANET
+from tests.builders import GRAVITY_FREE_PLANET, edit_once, root_copy, write_run_script
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = sorted((ROOT / "examples").glob("*.toml"))
@@ -83,3 +83,42 @@ def test_drops_the_pool_cannot_reset_exactly_are_loaded_anew(tmp_path):
             Drop.from_options("flat28-200lb", 13000.0, 300.0, properties=rough, pool=pool).run(
                 stop_after_inflation=True, every_step=False)
         assert pool.loads == 0
+
+
+def _opened(pool=None, **options):
+    """A flat28-200lb drop from 13,000 ft to its full inflation: its summary but for its script's path."""
+    summary = Drop.from_options("flat28-200lb", 13000.0, 300.0, pool=pool, **options).run(
+        stop_after_inflation=True, every_step=False).summary
+    return {key: value for key, value in vars(summary).items() if key != "script"}
+
+
+@pytest.mark.jsbsim
+def test_drops_setting_other_properties_take_other_models(tmp_path):
+    """A property one drop creates (a cluster's count) would stay in the model for the next, which jsbchute would
+    read as a cluster: the names of a drop's properties are part of the pool's key."""
+    with ModelPool() as pool:
+        _opened(pool, properties={"parachute/cluster-count": 2.0})
+        second = _opened(pool)
+        assert pool.loads == 2
+    assert second == _opened()
+
+
+@pytest.mark.jsbsim
+def test_state_a_reset_keeps_is_not_pooled(tmp_path):
+    """Culp's turbulence (its state outlives JSBSim's reset), a model's function drawing random numbers (its own
+    generator is not seeded again) and a user's run script (its initialization may leave out what the last one
+    set): each drop loaded anew, as if without a pool."""
+    culp = {"atmosphere/turb-type": 2.0, "atmosphere/turb-gain": 0.5, "atmosphere/turb-rate": 1.0,
+            "atmosphere/randomseed": 5.0}
+    root = root_copy(tmp_path / "root")
+    edit_once(root / "aircraft" / "load-common" / "aerodynamics.xml", "<property>aero/payload-cd</property>\n",
+              '<sum><property>aero/payload-cd</property><urandom seed="3" lower="0" upper="0.2"/></sum>\n')
+    script = write_run_script(tmp_path / "user.xml", "flat28-200lb", initialize="release-13000ft-250fps", events=[
+        ("deploy", "simulation/sim-time-sec ge 1.0", {"parachute/deploy-cmd": 1})])
+    with ModelPool() as pool:
+        culp_drops = [_opened(pool, properties=culp) for _ in range(2)]
+        random_drops = [_opened(pool, root=root) for _ in range(2)]
+        for _ in range(2):
+            Drop(script, pool=pool).run(stop_after_inflation=True, every_step=False)
+        assert pool.loads == 0
+    assert culp_drops[1] == _opened(properties=culp) and random_drops[1] == _opened(root=root)

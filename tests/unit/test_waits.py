@@ -172,3 +172,15 @@ def test_a_command_given_before_the_drop_is_no_sign_its_event_fired(tmp_path):
     waits = _flight(tmp_path, _static_line_halo(tmp_path), states={"drogue": RELEASED, "main": STOWED},
                     values={STATIC_LINE_STRETCHED: [1.0]})
     assert waits.step_bound_s(0.5) == 0.0
+
+
+def test_a_command_two_events_give_does_not_tell_the_second_has_fired(tmp_path):
+    """An "arm" at 2 s and a "ballast" at 20 s set one flag: the flag given at 2 s is no sign of the ballast's
+    event, which is still waited for at the script's step."""
+    flag = [0.0]
+    events = [("arm", "simulation/sim-time-sec ge 2.0", {"fcs/flag": 1}),
+              ("ballast", "simulation/sim-time-sec ge 20.0", {"fcs/flag": 1, "inertia/pointmass-weight-lbs": 50}),
+              DROGUE_AT_2S, MAIN_AT_1200FT]
+    waits = _flight(tmp_path, events, states={"drogue": RELEASED, "main": STOWED}, values={"fcs/flag": flag})
+    flag[0] = 1.0
+    assert waits.step_bound_s(5.0) == 0.0

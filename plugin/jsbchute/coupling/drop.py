@@ -189,7 +189,8 @@ class Drop:
         (:func:`~jsbchute.coupling.probe.seeds`).
     pool : jsbchute.coupling.pool.ModelPool, optional
         Loaded models to take this drop's from, reset, and to keep it in for the next drop of the same run
-        script (a Monte Carlo's samples); by default the model is loaded anew.
+        script (a Monte Carlo's samples): a drop of :meth:`from_options` only (see the pool's module); by
+        default, and for any other, the model is loaded anew.
 
     Raises
     ------
@@ -232,6 +233,8 @@ class Drop:
         self.air = air
         self.properties = dict(properties or {})
         self.pool = pool
+        #: Whether jsbchute wrote the run script and its release (from_options): only such a drop is pooled.
+        self.written = False
         # The temporary folder of a drop built by from_options without a directory; run() removes it.
         self._scratch = None
 
@@ -294,6 +297,7 @@ class Drop:
             deploy_delay_s, static_line_ft, canopy, main, main_height_agl_ft, release_first))
         drop = cls(script, properties={**(loaded_properties or {}), **(properties or {})}, **kwargs)
         drop._scratch = scratch
+        drop.written = True
         return drop
 
     def _load(self):

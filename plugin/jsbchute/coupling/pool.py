@@ -20,10 +20,16 @@ compares every property, and the samples' rows):
   :data:`CANONICAL_POSITION`), then the drop's file is read. A new model takes the same path, so a drop's
   result does not depend on which drops came before it in the pool.
 
-Not pooled, and loaded anew each time: a drop with a planet file, one with turbulence but no seed (JSBSim's
-winds would draw from the generator the last drop left), one whose script cannot be read here.
+Pooled are the drops :meth:`~jsbchute.coupling.drop.Drop.from_options` writes (their run script and release,
+every field of which it writes), keyed by the names of the properties they set as well (a property one drop
+creates would stay for the next). Loaded anew each time: a drop of another script (a user's initialization
+file may leave the ground's elevation of the last drop), with a planet file, with turbulence but no seed
+(JSBSim's winds would draw from the generator the last drop left) or of a kind whose state JSBSim's reset
+keeps (:data:`RESET_TURBULENCE`), and a model whose files draw random numbers (:data:`RANDOM_ELEMENTS`: a
+function's own generator is not seeded again at a reset).
 """
 
+import re
 import tempfile
 import xml.etree.ElementTree as ET
 from collections import OrderedDict
@@ -31,9 +37,21 @@ from pathlib import Path
 
 import jsbsim
 
+from ..errors import InputError
+
 #: The writable properties JSBSim itself sets at a reset and the initial conditions (the initial conditions
-#: themselves, the simulation's controls and counters, the state, the contacts): not written back.
-RESET_BY_JSBSIM = ("ic/", "simulation/", "position/", "orbital/", "contact/")
+#: themselves, the state, the contacts) and the simulation's commands and counters: not written back.
+RESET_BY_JSBSIM = ("ic/", "position/", "orbital/", "contact/")
+SIMULATION_COMMANDS = frozenset(f"simulation/{name}" for name in (
+    "frame", "reset", "do_simple_trim", "do_linearization", "terminate", "pause", "write-state-file",
+    "trim-completed", "force-output"))
+#: JSBSim's turbulence kinds whose state its reset clears (none, MIL-F-8785C's Dryden and Tustin forms);
+#: the standard and Culp kinds keep theirs.
+RESET_TURBULENCE = (0.0, 3.0, 4.0)
+#: A model's XML drawing random numbers (functions' urandom and nrandom, a sensor's noise).
+RANDOM_ELEMENTS = re.compile(r"<\s*(urandom|nrandom|noise)\b")
+#: A file a model's XML names (systems, reactions, aerodynamics), found beside it, in aircraft/, systems/.
+FILE_ATTRIBUTE = re.compile(r"""\bfile\s*=\s*["']([^"']+)["']""")
 #: JSBSim's seed of its own random generator, written back at every reset (the generator has moved on).
 SIMULATION_SEED = "simulation/randomseed"
 #: JSBSim's reset flag: initialize the models and events, but not from the initial conditions yet.
@@ -94,6 +112,8 @@ class ModelPool:
         #: How many models were loaded (the other drops took one of them, reset).
         self.loads = 0
         self._models = OrderedDict()
+        # The scripts whose model cannot be reset exactly: loaded anew for each drop.
+        self._refused = set()
         self._folder = tempfile.TemporaryDirectory(prefix="jsbchute-pool-", ignore_cleanup_errors=True)
         folder = Path(self._folder.name)
         self._canonical = [folder / "latitude.xml", folder / "position.xml"]
@@ -132,21 +152,25 @@ class ModelPool:
             The JSBSim, reset if it was the pool's, and what JSBSim said loading it.
         """
         script = _pooled_script(drop)
-        if script is None:
+        if script is None or script[0] in self._refused:
             return read_script(self.outputs)
-        key, values, initialization = script
+        key, values, initialization, model_name = script
         model = self._models.pop(key, None)
         if model is None:
-            model = _Loaded(*read_script(self.outputs))
+            fdm, said = read_script(self.outputs)
+            if fdm["atmosphere/turb-type"] not in RESET_TURBULENCE or _draws_random_numbers(drop.root, model_name):
+                self._refused.add(key)
+                return fdm, said
+            model = _Loaded(fdm, said)
             self.loads += 1
         else:
-            model.reset(values)
+            model.reset(values, drop.properties)
         self._models[key] = model
         while len(self._models) > self.size:
             self._models.popitem(last=False)
-        for path in self._canonical:
-            model.fdm.load_ic(str(path), False)
-        model.fdm.load_ic(initialization, True)
+        for path in [*self._canonical, initialization]:
+            if not model.fdm.load_ic(str(path), path == initialization):
+                raise InputError(f"{drop.script}: JSBSim could not read the initialization file {path}")
         return model.fdm, model.said
 
 
@@ -160,18 +184,19 @@ class _Loaded:
         for line in fdm.get_property_catalog():
             name = line.split(" ")[0]
             node = manager.get_node(name)
-            if node is not None and node.get_attribute(jsbsim.Attribute.WRITE) and (
-                    name == SIMULATION_SEED or not name.startswith(RESET_BY_JSBSIM)):
+            if (node is not None and node.get_attribute(jsbsim.Attribute.WRITE) and name not in SIMULATION_COMMANDS
+                    and not name.startswith(RESET_BY_JSBSIM)):
                 self._loaded.append((name, node.get_double_value, node.set_double_value, node.get_double_value()))
 
-    def reset(self, values):
+    def reset(self, values, properties):
         """JSBSim as loaded, with the script's own properties at ``values`` (name -> value), before its initial
-        conditions are read."""
+        conditions are read and the drop's ``properties`` (name -> value) set."""
         fdm = self.fdm
         fdm.reset_to_initial_conditions(DONT_EXECUTE_RUN_IC)
         for name, read, write, loaded in self._loaded:
-            # The seed is written whatever its value: the generator has drawn since (a NaN loaded is written again).
-            if name == SIMULATION_SEED or read() != loaded:
+            # The seed is written whatever its value: the generator has drawn since (a NaN loaded is written
+            # again). The drop's own properties are set next.
+            if name == SIMULATION_SEED or (name not in properties and read() != loaded):
                 write(loaded)
         for name, value in values.items():
             fdm[name] = value
@@ -179,12 +204,14 @@ class _Loaded:
 
 
 def _pooled_script(drop):
-    """``(key, values, initialization)`` of a drop the pool takes: the root and the run script with its own
-    properties' values and its initialization file left out, those values (name -> value) and that file as the
-    script names it; None for a drop loaded anew (see the module)."""
+    """``(key, values, initialization, model)`` of a drop the pool takes: the root, the names of the properties
+    it sets and the run script with its own properties' values and its initialization file left out; those
+    values (name -> value), that file as the script names it and the script's model; None for a drop loaded anew
+    (see the module)."""
     properties = drop.properties
-    turbulent = properties.get("atmosphere/turb-type", 0.0) != 0.0
-    if drop.planet is not None or (turbulent and "atmosphere/randomseed" not in properties):
+    turbulence = properties.get("atmosphere/turb-type", 0.0)
+    if (not drop.written or drop.planet is not None or turbulence not in RESET_TURBULENCE
+            or (turbulence != 0.0 and "atmosphere/randomseed" not in properties)):
         return None
     try:
         document = ET.parse(drop.script).getroot()
@@ -201,4 +228,27 @@ def _pooled_script(drop):
             values[name] = float(declared.attrib.pop("value", "0"))
         except ValueError:
             return None
-    return (str(drop.root), ET.tostring(document)), values, initialization
+    return (str(drop.root), tuple(sorted(properties)), ET.tostring(document)), values, initialization, use.get("aircraft")
+
+
+def _draws_random_numbers(root, model):
+    """Whether the files of ``model`` under the JSBSim ``root`` (its XML and those it names, as JSBSim finds
+    them) draw random numbers (:data:`RANDOM_ELEMENTS`); True where they cannot be read."""
+    aircraft = Path(root) / "aircraft" / str(model)
+    pending, seen = [aircraft / f"{model}.xml"], set()
+    while pending:
+        path = pending.pop()
+        if path in seen:
+            continue
+        seen.add(path)
+        try:
+            text = path.read_text(errors="replace")
+        except OSError:
+            return True
+        if RANDOM_ELEMENTS.search(text):
+            return True
+        for name in FILE_ATTRIBUTE.findall(text):
+            found = [candidate for folder in (path.parent, aircraft, Path(root) / "systems")
+                     for candidate in (folder / name, folder / f"{name}.xml") if candidate.is_file()]
+            pending.extend(candidate.resolve() for candidate in found[:1])
+    return False

@@ -17,13 +17,14 @@ A time or a distance from the aircraft waited for keeps the script's step: such 
 of the release, and the fitted free flight before them moved a retarded mk82 released at 600 ft/s to land
 2.1 ft from the fixed step's (its deployment at the same step). So such a line may compare with a property
 as well as a number (``simulation/sim-time-sec ge jsbchute/deploy-time-sec``: the static line's chain of
-:func:`~jsbchute.coupling.scripts.drop_script`). An event that gives a command of no canopy (sets a property
+:func:`~jsbchute.coupling.scripts.drop_script`). An event that alone gives a command of no canopy (sets a property
 that was below 0.5 to 0.5 or more: the static line stretched) is done once it is seen given, but for a
-persistent one, which may fire again.
+persistent one, which may fire again (where two events give it, the first seen does not tell the second).
 """
 
 import math
 import xml.etree.ElementTree as ET
+from collections import Counter
 from dataclasses import dataclass
 
 from ..physics.atmosphere import STANDARD_GRAVITY
@@ -166,8 +167,10 @@ class Waits:
         commanded = set().union(*(wait.commands for wait in waits)) if waits is not None else set()
         # A canopy no event of the script deploys may be deployed by its model's own systems, unseen.
         self.waits = waits if set(self._deploys) <= commanded else None
-        # The other commands, by their properties' accessors, that are not yet given: their events have not fired.
-        others = commanded - self._commands
+        # The other commands, by their properties' accessors, that one event alone gives and that are not yet
+        # given: that event has not fired.
+        givers = Counter(name for wait in waits or () for name in wait.commands)
+        others = {name for name in commanded - self._commands if givers[name] == 1}
         manager = flight.fdm.get_property_manager() if others else None
         nodes = {name: manager.get_node(name) for name in others}
         self._others = {name: node.get_double_value for name, node in nodes.items()

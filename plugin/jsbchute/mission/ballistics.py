@@ -43,6 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from ..coupling.drop import MIN_RELEASE_HEIGHT_FT, Status
+from ..coupling.pool import ModelPool
 from ..errors import DropError, InputError, Limit
 from ..opening.model import VELOCITY_LIMIT
 from .carp import why_not_landed
@@ -174,7 +175,7 @@ def ballistic_entry(scenario, height_ft, airspeed_kt, directory, spec=None):
     return _flown_entry(scenario, height_ft, airspeed_kt, directory, spec)[0]
 
 
-def _flown_entry(scenario, height_ft, airspeed_kt, directory, spec):
+def _flown_entry(scenario, height_ft, airspeed_kt, directory, spec, pool=None):
     """:func:`ballistic_entry`'s entry and, for a drop that did not land open, why not (else None)."""
     speed = knots_to_fps(airspeed_kt)
     release = replace((spec or DropSpec.from_scenario(scenario)).in_still_air(),
@@ -182,7 +183,7 @@ def _flown_entry(scenario, height_ft, airspeed_kt, directory, spec):
     what = f"the drop from {height_ft:g} ft above the drop zone at {airspeed_kt:g} kt"
     exit_time = (scenario.stick_loads - 1) / 2 * scenario.stick_interval_s
     try:
-        result = release.fly(directory)
+        result = release.fly(directory, pool=pool)
     except DropError as error:  # this height or airspeed cannot be flown: its own row, the table goes on
         status = error.status.value if error.status else "failed"
         return (BallisticEntry(height_ft, airspeed_kt, None, None, None, exit_time, None, None, None, status=status),
@@ -271,10 +272,11 @@ def ballistic_table(scenario, heights_ft=None, airspeeds_kt=None, progress=None,
     """
     heights, airspeeds = checked_grid(scenario, heights_ft, airspeeds_kt)
     rows, reasons = [], []
-    with tempfile.TemporaryDirectory(prefix="jsbchute-ballistics-") as scratch:
+    # The table's drops differ only in their release: one model, loaded once.
+    with tempfile.TemporaryDirectory(prefix="jsbchute-ballistics-") as scratch, ModelPool() as pool:
         for height in heights:
             for airspeed in airspeeds:
-                row, reason = _flown_entry(scenario, height, airspeed, Path(scratch) / "drop", spec)
+                row, reason = _flown_entry(scenario, height, airspeed, Path(scratch) / "drop", spec, pool)
                 rows.append(row)
                 reasons.append(reason)
                 if progress is not None:

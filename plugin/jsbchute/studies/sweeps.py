@@ -278,10 +278,12 @@ def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=N
         [lb], filling times [s]) of the drops that filled.
     """
     from ..coupling.drop import Drop, Status  # JSBSim loads for the drops only
+    from ..coupling.pool import ModelPool
 
     points = {}
     porosity_at = {w: TableIVPorosity(w) for w in weights}
-    with tempfile.TemporaryDirectory(prefix="jsbchute-study-") as scratch:
+    # A weight's drops differ only in their release: its model loaded once.
+    with tempfile.TemporaryDirectory(prefix="jsbchute-study-") as scratch, ModelPool() as pool:
         for weight in weights:
             for altitude in altitudes:
                 release = max(altitude, MIN_TRAJECTORY_RELEASE_FT)
@@ -294,7 +296,7 @@ def trajectory_altitude_study(writer, weights, altitudes, velocities, progress=N
                     try:
                         result = Drop.from_options(f"flat28-{weight}lb", release, float(v), deploy_delay_s=0.0,
                                                    directory=Path(scratch) / "drop",
-                                                   properties={"parachute/porosity": porosity}
+                                                   properties={"parachute/porosity": porosity}, pool=pool
                                                    ).run(stop_after_inflation=True)
                         s = result.summary
                         row.update(sigma=s.snatch_sigma, velocity_fps=s.snatch_velocity_fps,
