@@ -17,9 +17,9 @@ With ``--solvers`` it measures instead the CPU time per sample on one worker (th
 process, ``executor="loop"``: the process's CPU time, which a loaded machine changes less than the wall
 clock) with the missions' default opening model and with ``closed``, side by side (``--solver NAME`` for
 another than the default), in rounds alternating their order, the CARP's CPU time taken off; printed: the
-medians over rounds against issue 18's target (at most 15 ms, goal 10 ms). On the shared 2-core machine a
-sample of the example cost about 21 ms with either model at a load average of 2 (157 M instructions by
-callgrind, closed 155 M: the README's figures).
+medians over rounds against issue 18's target (at most 15 ms, goal 10 ms). On the shared 2-core machine,
+with a chunk's samples sharing one loaded model (coupling/pool.py), a sample of the example cost 11.8-13.5 ms
+in quiet minutes and 25-31 ms at a load average of 1.2-1.7 (90 M instructions by callgrind; the README's figures).
 
 With ``--read-back N`` it measures instead what a ``--resume`` reads first: a folder
 of N samples (made-up values, the real files: ``samples.csv`` written row by row,
