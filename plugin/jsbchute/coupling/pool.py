@@ -168,8 +168,9 @@ class ModelPool:
         self._models[key] = model
         while len(self._models) > self.size:
             self._models.popitem(last=False)
-        for path in [*self._canonical, initialization]:
-            if not model.fdm.load_ic(str(path), path == initialization):
+        # The canonical files by their paths; the drop's as its script names it (beside the model, or absolute).
+        for path, beside_model in [(path, False) for path in self._canonical] + [(initialization, True)]:
+            if not model.fdm.load_ic(str(path), beside_model):
                 raise InputError(f"{drop.script}: JSBSim could not read the initialization file {path}")
         return model.fdm, model.said
 
