@@ -388,15 +388,10 @@ def ground_contact(fdm, source="the model"):
     InputError
         When the model has no ground contact, saying what to add.
     """
-    names = CONTACT_WOW.findall(fdm.query_property_catalog("/WOW"))
-    if not names:
+    if not CONTACT_WOW.search(fdm.query_property_catalog("/WOW")):
         raise InputError(f"{source}: the model has no ground contact, and a drop ends when the load touches the "
                          'ground; give its <ground_reactions> a <contact type="STRUCTURE"> at the load\'s bottom')
-    manager = fdm.get_property_manager()
-    readers = tuple(manager.get_node(name).get_double_value for name in names)
-    if len(readers) == 1:
-        return readers[0]
-    return lambda: max(read() for read in readers)
+    return _contacts_reader(fdm, "WOW", max)
 
 
 def contact_height(fdm):
@@ -408,12 +403,18 @@ def contact_height(fdm):
     callable
         ``reader()`` [ft]: the one contact's bound accessor when the model has one.
     """
+    return _contacts_reader(fdm, "AGL-ft", min)
+
+
+def _contacts_reader(fdm, leaf, combine):
+    """A reader of ``leaf`` (``WOW``, ``AGL-ft``) of every ground contact, ``combine`` of them (``max``,
+    ``min``): the one contact's bound accessor when the model has one."""
     manager = fdm.get_property_manager()
-    names = [name[: -len("WOW")] + "AGL-ft" for name in CONTACT_WOW.findall(fdm.query_property_catalog("/WOW"))]
-    readers = tuple(manager.get_node(name).get_double_value for name in names)
+    readers = tuple(manager.get_node(name[: -len("WOW")] + leaf).get_double_value
+                    for name in CONTACT_WOW.findall(fdm.query_property_catalog("/WOW")))
     if len(readers) == 1:
         return readers[0]
-    return lambda: min(read() for read in readers)
+    return lambda: combine(read() for read in readers)
 
 
 def model_file(fdm):
